@@ -1,0 +1,398 @@
+"""Mission profile: everything a flight needs, validated once at the edge, then frozen.
+
+A profile is a YAML file (``mission_profiles/*.yaml``) read by :func:`load_profile`. Every model
+forbids unknown keys, checks types, ranges and finiteness, and the whole profile is checked for
+physical sense (the rotors can lift the vehicle, the camera sees something, ...). Errors come out
+as :class:`ProfileError` naming the file, the key path and the reason.
+
+Units are SI and carry their unit in the key name. Frames: NED world, FRD body, OpenCV camera.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Annotated, Any, Literal
+
+import yaml
+from pydantic import (
+    AfterValidator,
+    BaseModel,
+    ConfigDict,
+    Field,
+    ValidationError,
+    model_validator,
+)
+
+GRAVITY_MPS2 = 9.80665
+
+
+def _finite(x: float) -> float:
+    if not math.isfinite(x):
+        raise ValueError("must be a finite number")
+    return x
+
+
+Finite = Annotated[float, AfterValidator(_finite)]
+Pos = Annotated[float, AfterValidator(_finite), Field(gt=0.0)]
+NonNeg = Annotated[float, AfterValidator(_finite), Field(ge=0.0)]
+Vec3 = tuple[Finite, Finite, Finite]
+PosVec3 = tuple[Pos, Pos, Pos]
+NonNegVec3 = tuple[NonNeg, NonNeg, NonNeg]
+
+
+class Model(BaseModel):
+    """Base of every configuration model: strict keys, frozen, finite numbers."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
+
+
+class Airframe(Model):
+    """The multicopter: rigid body, rotors and their geometry."""
+
+    mass_kg: Pos
+    arm_length_m: Pos = Field(description="rotor centre distance from the centre of mass")
+    inertia_kgm2: PosVec3 = Field(description="principal moments about body x, y, z (FRD)")
+    k_f_n_per_rad2ps2: Pos = Field(description="rotor thrust k_F: T = k_F ω²")
+    k_m_nm_per_rad2ps2: Pos = Field(description="rotor drag torque k_M: τ = k_M ω²")
+    motor_time_constant_s: Pos = Field(le=1.0)
+    rotor_speed_min_radps: NonNeg
+    rotor_speed_max_radps: Pos
+    configuration: Literal["+", "x"]
+    linear_drag_n_per_mps: NonNegVec3 = (0.0, 0.0, 0.0)
+
+    @model_validator(mode="after")
+    def _physically_possible(self) -> Airframe:
+        if self.rotor_speed_min_radps >= self.rotor_speed_max_radps:
+            raise ValueError("rotor_speed_min_radps must be below rotor_speed_max_radps")
+        weight_n = self.mass_kg * GRAVITY_MPS2
+        max_thrust_n = 4.0 * self.k_f_n_per_rad2ps2 * self.rotor_speed_max_radps**2
+        if max_thrust_n <= weight_n:
+            raise ValueError(
+                f"the rotors cannot lift the vehicle: 4·k_F·ω_max² = {max_thrust_n:.3g} N "
+                f"≤ weight {weight_n:.3g} N"
+            )
+        if max_thrust_n < 1.3 * weight_n:
+            raise ValueError(
+                f"thrust-to-weight {max_thrust_n / weight_n:.2f} leaves no control margin "
+                "(at least 1.3 is needed)"
+            )
+        min_thrust_n = 4.0 * self.k_f_n_per_rad2ps2 * self.rotor_speed_min_radps**2
+        if min_thrust_n >= weight_n:
+            raise ValueError("rotor_speed_min_radps gives more thrust than the weight: cannot descend")
+        return self
+
+    @property
+    def hover_rotor_speed_radps(self) -> float:
+        """ω_h: the rotor speed at which four rotors carry the weight."""
+        return math.sqrt(self.mass_kg * GRAVITY_MPS2 / (4.0 * self.k_f_n_per_rad2ps2))
+
+    @property
+    def thrust_to_weight(self) -> float:
+        return 4.0 * self.k_f_n_per_rad2ps2 * self.rotor_speed_max_radps**2 / (
+            self.mass_kg * GRAVITY_MPS2
+        )
+
+
+class Camera(Model):
+    """The downward camera. Intrinsics are either given or derived from the field of view (eq. 11)."""
+
+    width_px: int = Field(gt=0, le=8192)
+    height_px: int = Field(gt=0, le=8192)
+    fov_x_deg: Pos | None = Field(default=None, lt=179.0)
+    fov_y_deg: Pos | None = Field(default=None, lt=179.0)
+    fx_px: Pos | None = None
+    fy_px: Pos | None = None
+    cx_px: Finite | None = None
+    cy_px: Finite | None = None
+    distortion: tuple[Finite, ...] = Field(
+        default=(0.0, 0.0, 0.0, 0.0, 0.0), description="OpenCV k1 k2 p1 p2 k3"
+    )
+    mount_position_body_m: Vec3 = (0.0, 0.0, 0.0)
+    mount_rpy_deg: Vec3 = Field(
+        default=(0.0, 0.0, 0.0),
+        description="rotation of the camera from straight down (image top = body forward)",
+    )
+    rate_hz: Pos = Field(default=50.0, le=1000.0)
+    latency_s: NonNeg = Field(default=0.0, le=1.0)
+
+    @model_validator(mode="after")
+    def _intrinsics(self) -> Camera:
+        if len(self.distortion) != 5:
+            raise ValueError("distortion must have 5 entries: k1 k2 p1 p2 k3")
+        if self.fx_px is None and self.fov_x_deg is None:
+            raise ValueError("give either fx_px or fov_x_deg")
+        if self.fy_px is None and self.fov_y_deg is None and self.fov_x_deg is None:
+            raise ValueError("give either fy_px or fov_y_deg")
+        for name in ("cx_px", "cy_px"):
+            value = getattr(self, name)
+            limit = self.width_px if name == "cx_px" else self.height_px
+            if value is not None and not 0.0 <= value <= limit:
+                raise ValueError(f"{name} = {value} lies outside the image")
+        return self
+
+    @property
+    def fx(self) -> float:
+        if self.fx_px is not None:
+            return self.fx_px
+        assert self.fov_x_deg is not None
+        return self.width_px / (2.0 * math.tan(math.radians(self.fov_x_deg) / 2.0))  # eq. (11)
+
+    @property
+    def fy(self) -> float:
+        if self.fy_px is not None:
+            return self.fy_px
+        if self.fov_y_deg is not None:
+            return self.height_px / (2.0 * math.tan(math.radians(self.fov_y_deg) / 2.0))
+        return self.fx  # square pixels
+
+    @property
+    def cx(self) -> float:
+        return self.cx_px if self.cx_px is not None else (self.width_px - 1) / 2.0
+
+    @property
+    def cy(self) -> float:
+        return self.cy_px if self.cy_px is not None else (self.height_px - 1) / 2.0
+
+
+class Pad(Model):
+    """The landing pad and the platform top it sits on."""
+
+    size_m: Pos = Field(description="outer diameter of the pad's circle (or side of a square tag)")
+    pattern: Literal["h_circle", "image", "aruco", "apriltag"] = "h_circle"
+    image_path: str | None = Field(default=None, description="pad artwork when pattern = image")
+    fiducial_dictionary: str = "DICT_APRILTAG_36h11"
+    fiducial_id: int = Field(default=0, ge=0)
+    platform_height_m: NonNeg = Field(description="height of the platform top above the ground")
+    platform_length_m: Pos = Field(description="platform top extent along its heading")
+    platform_width_m: Pos = Field(description="platform top extent across its heading")
+
+    @model_validator(mode="after")
+    def _fits(self) -> Pad:
+        if self.pattern == "image" and not self.image_path:
+            raise ValueError("pattern 'image' needs image_path")
+        if self.size_m > min(self.platform_length_m, self.platform_width_m):
+            raise ValueError("the pad is larger than the platform top")
+        return self
+
+
+class Target(Model):
+    """What we know of the platform's motion."""
+
+    expected_speed_mps: NonNeg = Field(le=100.0)
+    speed_known: bool = False
+    max_speed_mps: Pos = Field(default=20.0, le=100.0)
+    max_turn_rate_dps: NonNeg = Field(default=30.0, le=360.0)
+
+
+class Tracker(Model):
+    """EKF bank (eq. 2–13)."""
+
+    model: Literal["known_speed", "estimated_speed", "turn_rate"] = "estimated_speed"
+    max_filters: int = Field(default=3, ge=1, le=10)
+    max_buffered_measurements: int = Field(default=20, ge=1, le=200)
+    pixel_noise_px: Pos = 2.0
+    gate_probability: float = Field(default=0.997, gt=0.5, lt=1.0)
+    accel_noise_mps2: Pos = 0.5
+    heading_rate_noise_radps: Pos = 0.2
+    turn_rate_noise_radps2: Pos = 0.1
+    init_min_measurements: int = Field(default=5, ge=1, le=100)
+    init_agreement_m: Pos = 0.3
+    init_window_s: Pos = 0.5
+    drop_position_std_m: Pos = 3.0
+    drop_unmeasured_s: Pos = 3.0
+    confident_position_std_m: Pos = 0.15
+    pose_history_s: Pos = Field(default=1.0, le=10.0)
+
+
+class Constraints(Model):
+    """Exterior quadratic penalties (eq. 33–37); None switches one off."""
+
+    side_band_m: Pos | None = None
+    side_band_weight: Pos = 8.0
+    floor_weight: Pos = 1000.0
+    floor_margin_m: NonNeg = 0.1
+    max_speed_mps: Pos | None = None
+    speed_weight: Pos = 100.0
+    max_accel_mps2: Pos | None = None
+    accel_weight: Pos = 100.0
+    max_descent_mps: Pos | None = None
+    descent_weight: Pos = 100.0
+    descent_zone_m: Pos = 1.0
+
+
+class Planner(Model):
+    """Receding-horizon DDP (eq. 14–37)."""
+
+    horizon_s: Pos = Field(default=1.0, le=60.0)
+    n_steps: int = Field(default=100, ge=1, le=2000)
+    replan_rate_hz: Pos = Field(default=10.0, le=1000.0)
+    apply_fraction: float = Field(default=0.1, gt=0.0, le=1.0)
+    terminal_weights: tuple[NonNeg, NonNeg, NonNeg, NonNeg, NonNeg, NonNeg] = Field(
+        default=(100.0, 100.0, 100.0, 50.0, 50.0, 0.0),
+        description="terminal Q_w(t_f): position NED, velocity NED relative to the pad (eq. 53)",
+    )
+    running_weights: tuple[NonNeg, NonNeg, NonNeg, NonNeg, NonNeg, NonNeg] = (0.0,) * 6
+    control_weights: PosVec3 = (40.0, 40.0, 400.0)
+    line_search: Literal["backtracking", "fixed"] = "backtracking"
+    step_size: float = Field(default=0.8, gt=0.0, le=1.0)
+    max_rollouts: int = Field(default=40, ge=1, le=1000)
+    max_iterations: int = Field(default=20, ge=1, le=1000)
+    tolerance: Pos = 1e-9
+    latch_tolerance_m: PosVec3 = (0.061, 0.061, 0.061)
+    constraints: Constraints = Constraints()
+
+    @property
+    def dt_s(self) -> float:
+        return self.horizon_s / self.n_steps
+
+
+class ControlGains(Model):
+    """Position (eq. 38–40) and attitude (eq. 47–49) loops."""
+
+    position_rate_hz: Pos = 100.0
+    attitude_rate_hz: Pos = 1000.0
+    chase_kp: PosVec3 = (1.5, 1.5, 2.0)
+    chase_kd: PosVec3 = (2.0, 2.0, 2.5)
+    chase_ki: NonNegVec3 = (0.1, 0.1, 0.2)
+    chase_integral_limit_m_s: Pos = 2.0
+    attitude_kp: PosVec3 = Field(description="roll, pitch, yaw proportional gains (rad/s per rad)")
+    attitude_kd: PosVec3 = Field(description="roll, pitch, yaw derivative gains (rad/s per rad/s)")
+    chase_offset_m: Vec3 = Field(
+        default=(-1.5, 0.0, -2.0),
+        description="hover-chase station relative to the pad, in the pad's heading frame (x ahead)",
+    )
+
+
+class Safety(Model):
+    """Limits every setpoint is clamped to, and what counts as a good touchdown."""
+
+    max_tilt_deg: Pos = Field(default=30.0, lt=80.0)
+    max_horizontal_accel_mps2: Pos = 5.0
+    max_vertical_accel_mps2: Pos = 3.0
+    max_horizontal_speed_mps: Pos = 20.0
+    max_climb_mps: Pos = 3.0
+    max_descent_mps: Pos = 1.5
+    min_altitude_m: NonNeg = Field(default=0.5, description="over ground, outside the final descent")
+    max_altitude_m: Pos = 30.0
+    touchdown_max_vertical_speed_mps: Pos = 1.0
+    touchdown_max_relative_speed_mps: Pos = 0.5
+    touchdown_max_tilt_deg: Pos = 15.0
+    touchdown_max_offset_m: Pos = Field(default=0.2, description="from the pad centre")
+    abort_climb_m: Pos = 2.0
+
+    @model_validator(mode="after")
+    def _consistent(self) -> Safety:
+        if self.min_altitude_m >= self.max_altitude_m:
+            raise ValueError("min_altitude_m must be below max_altitude_m")
+        return self
+
+
+class AutopilotLink(Model):
+    """How setpoints reach the flight controller."""
+
+    kind: Literal["px4", "ardupilot", "custom"]
+    connection: str = "udpin://0.0.0.0:14540"
+    setpoint: Literal["acceleration", "pva"] = "acceleration"
+    setpoint_rate_hz: Pos = Field(default=50.0, le=1000.0)
+    deadman_s: Pos = Field(default=0.3, le=5.0)
+    takeoff_altitude_m: Pos = 3.0
+    command_timeout_s: Pos = 1.0
+    command_retries: int = Field(default=3, ge=0, le=20)
+
+
+class Profile(Model):
+    """One mission profile: everything a flight needs."""
+
+    name: str = Field(min_length=1)
+    description: str = ""
+    airframe: Airframe
+    camera: Camera
+    pad: Pad
+    target: Target
+    tracker: Tracker = Tracker()
+    planner: Planner = Planner()
+    control: ControlGains
+    safety: Safety = Safety()
+    autopilot: AutopilotLink
+
+    @model_validator(mode="after")
+    def _whole(self) -> Profile:
+        af, sf = self.airframe, self.safety
+        tilt_accel = GRAVITY_MPS2 * math.tan(math.radians(sf.max_tilt_deg))
+        if sf.max_horizontal_accel_mps2 > tilt_accel + 1e-9:
+            raise ValueError(
+                f"safety.max_horizontal_accel_mps2 = {sf.max_horizontal_accel_mps2} needs more "
+                f"tilt than safety.max_tilt_deg allows ({tilt_accel:.2f} m/s²)"
+            )
+        climb_accel = GRAVITY_MPS2 * (af.thrust_to_weight - 1.0)
+        if sf.max_vertical_accel_mps2 > climb_accel:
+            raise ValueError(
+                f"safety.max_vertical_accel_mps2 = {sf.max_vertical_accel_mps2} exceeds what the "
+                f"rotors can give ({climb_accel:.2f} m/s² up)"
+            )
+        if self.control.attitude_rate_hz < self.control.position_rate_hz:
+            raise ValueError("control.attitude_rate_hz must not be below position_rate_hz")
+        if self.target.expected_speed_mps > self.target.max_speed_mps:
+            raise ValueError("target.expected_speed_mps exceeds target.max_speed_mps")
+        return self
+
+
+class ProfileError(ValueError):
+    """A profile that cannot be used; the message names the file, the key path and the reason."""
+
+
+def format_validation_error(source: str, err: ValidationError) -> str:
+    """One line per problem: ``file: key.path: reason``."""
+    lines = []
+    for e in err.errors():
+        loc = ".".join(str(p) for p in e["loc"]) or "(top level)"
+        msg = e["msg"]
+        if e["type"] == "extra_forbidden":
+            msg = "unknown key"
+        lines.append(f"{source}: {loc}: {msg}")
+    return "\n".join(lines)
+
+
+def read_yaml_mapping(path: str | Path) -> dict[str, Any]:
+    """Safe-load a YAML file whose top level must be a mapping; errors name the file."""
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except OSError as e:
+        raise ProfileError(f"{p}: cannot read: {e.strerror or e}") from e
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as e:
+        raise ProfileError(f"{p}: not valid YAML: {e}") from e
+    if not isinstance(data, dict):
+        raise ProfileError(f"{p}: (top level): must be a mapping of keys to values")
+    return data
+
+
+def load_profile(path: str | Path) -> Profile:
+    """Load and validate a mission profile. Raises :class:`ProfileError`."""
+    data = read_yaml_mapping(path)
+    try:
+        return Profile.model_validate(data)
+    except ValidationError as e:
+        raise ProfileError(format_validation_error(str(path), e)) from e
+
+
+PROFILE_DIR = Path(__file__).resolve().parent.parent / "mission_profiles"
+
+
+def resolve_profile_path(name_or_path: str) -> Path:
+    """A path to a YAML file, or the name of a shipped profile (``paper``, ``px4_x500``)."""
+    p = Path(name_or_path)
+    if p.suffix in (".yaml", ".yml") or p.exists():
+        return p
+    for directory in (PROFILE_DIR, Path(__file__).resolve().parent / "data" / "profiles"):
+        candidate = directory / f"{name_or_path}.yaml"
+        if candidate.exists():
+            return candidate
+    raise ProfileError(f"{name_or_path}: no such profile file or shipped profile name")
+
+
+def load_named_profile(name_or_path: str) -> Profile:
+    return load_profile(resolve_profile_path(name_or_path))
