@@ -63,7 +63,7 @@ _BENCHES = {
 def _bench(args: argparse.Namespace) -> int:
     """Each benchmark is ``fn(args) -> dict`` of measured figures."""
     module, function, issue = _BENCHES[args.what]
-    result = _lazy(module, function, issue)(args)
+    result: dict[str, object] = _lazy(module, function, issue)(args)  # type: ignore[assignment]
     if args.json:
         print(json.dumps(result, indent=2))
     else:
@@ -103,8 +103,8 @@ def _lazy(module: str, function: str, issue: int) -> Handler:
             if e.name and module.startswith(e.name):
                 raise CliError(f"'companion {args.command}' is not built yet (issue {issue})") from e
             raise
-        fn = getattr(mod, function)
-        return fn(args)  # type: ignore[no-any-return]
+        fn: Handler = getattr(mod, function)
+        return fn(args)
 
     return handler
 

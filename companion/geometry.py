@@ -15,7 +15,7 @@ as PX4 and ArduPilot report them.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import NDArray
@@ -152,8 +152,8 @@ class PinholeCamera:
     cx: float
     cy: float
     dist: tuple[float, float, float, float, float] = (0.0, 0.0, 0.0, 0.0, 0.0)
-    R_body_cam: FloatArray = R_BODY_CAM_DOWN  # noqa: RUF009 - an immutable constant
-    t_body_cam_m: FloatArray = np.zeros(3)  # noqa: RUF009
+    R_body_cam: FloatArray = field(default_factory=lambda: R_BODY_CAM_DOWN.copy())
+    t_body_cam_m: FloatArray = field(default_factory=lambda: np.zeros(3))
 
     @staticmethod
     def from_config(cfg: CameraConfig) -> PinholeCamera:
@@ -249,7 +249,7 @@ class PinholeCamera:
 
         pts = np.asarray(uv, dtype=np.float64).reshape(-1, 1, 2)
         out = cv2.undistortPoints(pts, self.K, np.asarray(self.dist), P=self.K)
-        return out.reshape(np.shape(uv))
+        return np.asarray(out.reshape(np.shape(uv)), dtype=np.float64)
 
     def ray_cam(self, uv: FloatArray) -> FloatArray:
         """Unit-depth rays (..., 3) in the camera frame through pixels (..., 2)."""
