@@ -186,23 +186,39 @@ class Target(Model):
 
 
 class Tracker(Model):
-    """EKF bank (eq. 2–13)."""
+    """EKF bank (eq. 2–13); see docs/tracker.md for the meaning and tuning of each number.
+
+    Process noise: each ``*_noise_*`` is the square root of a continuous white-noise intensity
+    on a state's derivative (q = value²): heading rate in rad/√s, speed rate in m/s^1.5,
+    turn-rate rate in rad/s^1.5, and an unmodelled horizontal velocity in m/√s.
+    """
 
     model: Literal["known_speed", "estimated_speed", "turn_rate"] = "estimated_speed"
     max_filters: int = Field(default=3, ge=1, le=10)
     max_buffered_measurements: int = Field(default=20, ge=1, le=200)
     pixel_noise_px: Pos = 2.0
     gate_probability: float = Field(default=0.997, gt=0.5, lt=1.0)
-    accel_noise_mps2: Pos = 0.5
-    heading_rate_noise_radps: Pos = 0.2
-    turn_rate_noise_radps2: Pos = 0.1
-    init_min_measurements: int = Field(default=5, ge=1, le=100)
+    accel_noise_mps2: Pos = 0.05
+    heading_rate_noise_radps: Pos = 0.05
+    turn_rate_noise_radps2: Pos = 0.05
+    velocity_noise_mps: NonNeg = 0.01
+    init_min_measurements: int = Field(default=5, ge=2, le=100)
     init_agreement_m: Pos = 0.3
     init_window_s: Pos = 0.5
+    confirm_updates: int = Field(default=10, ge=1, le=1000)
     drop_position_std_m: Pos = 3.0
     drop_unmeasured_s: Pos = 3.0
     confident_position_std_m: Pos = 0.15
     pose_history_s: Pos = Field(default=1.0, le=10.0)
+    pose_max_extrapolation_s: NonNeg = Field(default=0.03, le=1.0)
+
+    @model_validator(mode="after")
+    def _consistent(self) -> Tracker:
+        if self.confident_position_std_m >= self.drop_position_std_m:
+            raise ValueError("confident_position_std_m must be below drop_position_std_m")
+        if self.init_min_measurements > self.max_buffered_measurements:
+            raise ValueError("init_min_measurements exceeds max_buffered_measurements")
+        return self
 
 
 class Constraints(Model):
@@ -210,7 +226,10 @@ class Constraints(Model):
 
     side_band_m: Pos | None = None
     side_band_weight: Pos = 8.0
-    floor_weight: Pos = 1000.0
+    floor_enabled: bool = Field(
+        default=True, description="stay above the platform top until horizontally over the pad"
+    )
+    floor_weight: Pos = 1.0e5
     floor_margin_m: NonNeg = 0.1
     max_speed_mps: Pos | None = None
     speed_weight: Pos = 100.0
@@ -241,6 +260,13 @@ class Planner(Model):
     tolerance: Pos = 1e-9
     latch_tolerance_m: PosVec3 = (0.061, 0.061, 0.061)
     constraints: Constraints = Constraints()
+    codegen: Literal["auto", "compiled", "fallback"] = Field(
+        default="auto",
+        description="auto: compiled C when a compiler is present, else CasADi's virtual machine",
+    )
+    codegen_cache_dir: str | None = Field(
+        default=None, description="None: $COMPANION_CACHE_DIR/planner or ~/.cache/companion/planner"
+    )
 
     @property
     def dt_s(self) -> float:
@@ -261,6 +287,14 @@ class ControlGains(Model):
     chase_offset_m: Vec3 = Field(
         default=(-1.5, 0.0, -2.0),
         description="hover-chase station relative to the pad, in the pad's heading frame (x ahead)",
+    )
+    pva_kp: PosVec3 = Field(
+        default=(1.5, 1.5, 2.0),
+        description="PVA setpoint mode: position error gain, NED (m/s² per m)",
+    )
+    pva_kd: PosVec3 = Field(
+        default=(2.5, 2.5, 3.0),
+        description="PVA setpoint mode: velocity error gain, NED (m/s² per m/s)",
     )
 
 
@@ -301,6 +335,64 @@ class AutopilotLink(Model):
     command_retries: int = Field(default=3, ge=0, le=20)
 
 
+class Supervisor(Model):
+    """Thresholds of the landing supervisor (companion/mission/supervisor.py, docs/supervisor.md)."""
+
+    takeoff_tolerance_m: Pos = Field(default=0.15, description="height error at which takeoff ends")
+    settled_speed_mps: Pos = Field(default=0.3, description="speed below which a climb has ended")
+    min_confidence: float = Field(default=0.5, ge=0.0, le=1.0, description="tracker confidence")
+    max_position_std_m: Pos = Field(
+        default=1.0, description="a track with a larger position std is too uncertain: abort"
+    )
+    track_lost_after_s: Pos = Field(default=1.0, description="no measurement for this long: lost")
+    final_blind_s: Pos = Field(
+        default=1.5, description="in the final descent the pad may be out of view this long"
+    )
+    envelope_margin_mps: NonNeg = Field(
+        default=0.5, description="the platform must be this much slower than the vehicle's limit"
+    )
+    no_pad_check_height_m: Pos = Field(
+        default=0.5, description="below this height above the pad, descend only over the platform"
+    )
+    plan_max_age_s: Pos = Field(default=0.5, description="approach: newest plan older: failed")
+    final_overrun_s: Pos = Field(
+        default=1.0, description="final: no contact this long after the latched plan ends: failed"
+    )
+    final_press_m: NonNeg = Field(
+        default=0.2, description="after the latched plan: aim this far below the pad top"
+    )
+    touchdown_settle_s: Pos = Field(default=0.5, description="touchdown to landed")
+
+
+class Detector(Model):
+    """The pad detector: size-gated Haar cascade search (eq. 1) or a fiducial (ArUco, AprilTag)."""
+
+    cascade_path: str | None = Field(
+        default=None, description="OpenCV cascade XML; None: the shipped cascade for the H pad"
+    )
+    size_margin_px: NonNeg = Field(default=6.0, description="k of the paper: a±k, b±k pixels")
+    size_margin_fraction: NonNeg = Field(
+        default=0.25, le=0.9, description="extra margin as a fraction of a and b (tilt, height error)"
+    )
+    scale_factor: float = Field(default=1.1, gt=1.0, le=2.0)
+    min_neighbors: int = Field(default=2, ge=0, le=100)
+    max_candidates: int = Field(default=20, ge=1, le=200)
+    roi_size_factor: Pos = Field(
+        default=2.0, description="half-side of the search region around a predicted pad, in pad sizes"
+    )
+    roi_margin_px: NonNeg = 16.0
+    max_upscale: float = Field(
+        default=3.0, ge=1.0, le=8.0,
+        description="enlarge the frame (or region) up to this much when the pad is below the window",
+    )
+    polarity: Literal["as_trained", "inverted", "both"] = Field(
+        default="as_trained",
+        description="search the frame (pad as on the cascade's training artwork), its inverse "
+        "(the pad printed with the opposite contrast, e.g. black on white for the shipped "
+        "white-on-dark cascade), or both",
+    )
+
+
 class Profile(Model):
     """One mission profile: everything a flight needs."""
 
@@ -314,7 +406,9 @@ class Profile(Model):
     planner: Planner = Planner()
     control: ControlGains
     safety: Safety = Safety()
+    supervisor: Supervisor = Supervisor()
     autopilot: AutopilotLink
+    detector: Detector = Detector()
 
     @model_validator(mode="after")
     def _whole(self) -> Profile:

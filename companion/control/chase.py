@@ -1,0 +1,129 @@
+"""The hover chase: a PID on position with the target's velocity as feed-forward (eq. 38–40).
+
+    r̈ᵈ = k_p (ᵗr − ᵇr) + k_d (ᵗṙ − ᵇṙ) + k_i ∫ (ᵗr − ᵇr)              (38)
+
+The paper chases the pad itself; we chase a *station* beside it: the pad's position plus
+``profile.control.chase_offset_m`` turned into the pad's heading frame (x ahead, y right, z down;
+negative z is above the pad). The station moves with the pad's velocity
+ᵗṙ = [V cos ψ, V sin ψ, 0] (eq. 40), which enters through the derivative term as feed-forward.
+With a fixed station and zero velocity the same loop holds a position (takeoff, hover, abort).
+
+Gains are per NED axis (north, east, down). Command limits come from ``profile.safety``: the
+horizontal norm and the vertical component are limited separately (direction kept). Anti-windup:
+the integral is clamped to ±``chase_integral_limit_m_s`` per axis, and it does not integrate
+while the output saturates (horizontal and vertical judged separately).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from companion.control.setpoint import limit_norm
+from companion.geometry import rot_z
+from companion.profile import ControlGains, Safety
+
+FloatArray = NDArray[np.float64]
+
+
+def pad_station(
+    pad_pos_ned_m: FloatArray, pad_heading_rad: float, offset_m: tuple[float, float, float]
+) -> FloatArray:
+    """The chase station: the pad plus the offset given in the pad's heading frame (eq. 39)."""
+    return np.asarray(pad_pos_ned_m, dtype=np.float64) + rot_z(pad_heading_rad) @ np.asarray(
+        offset_m, dtype=np.float64
+    )
+
+
+def pad_velocity(speed_mps: float, heading_rad: float) -> FloatArray:
+    """ᵗṙ = [V cos ψ, V sin ψ, 0] (eq. 40)."""
+    return np.array([speed_mps * math.cos(heading_rad), speed_mps * math.sin(heading_rad), 0.0])
+
+
+@dataclass(frozen=True)
+class ChaseInputs:
+    """Where to be (and how fast it moves), and where the vehicle is."""
+
+    station_pos_ned_m: FloatArray
+    station_vel_ned_mps: FloatArray
+    vehicle_pos_ned_m: FloatArray
+    vehicle_vel_ned_mps: FloatArray
+
+
+@dataclass(frozen=True)
+class ChaseOutput:
+    """``accel_ned_mps2`` is within the safety limits and finite; ``valid`` is False when the
+    inputs were not finite (the command is then zero and the integral untouched)."""
+
+    t_s: float
+    accel_ned_mps2: FloatArray
+    error_ned_m: FloatArray
+    integral_ned_m_s: FloatArray
+    saturated_horizontal: bool
+    saturated_vertical: bool
+    valid: bool
+
+
+class HoverChase:
+    """The PID of eq. 38 with explicit time: ``step(inputs, t_s)``; ``reset()`` on a new station."""
+
+    def __init__(self, control: ControlGains, safety: Safety) -> None:
+        self._kp = np.asarray(control.chase_kp, dtype=np.float64)
+        self._kd = np.asarray(control.chase_kd, dtype=np.float64)
+        self._ki = np.asarray(control.chase_ki, dtype=np.float64)
+        self._i_limit = control.chase_integral_limit_m_s
+        self._a_h = safety.max_horizontal_accel_mps2
+        self._a_v = safety.max_vertical_accel_mps2
+        self._integral = np.zeros(3)
+        self._last_t_s: float | None = None
+
+    @property
+    def integral_ned_m_s(self) -> FloatArray:
+        return self._integral.copy()
+
+    def reset(self) -> None:
+        self._integral = np.zeros(3)
+        self._last_t_s = None
+
+    def step(self, inputs: ChaseInputs, t_s: float) -> ChaseOutput:
+        if not math.isfinite(t_s):
+            raise ValueError(f"chase step: t_s = {t_s} is not finite")
+        if self._last_t_s is not None and t_s < self._last_t_s:
+            raise ValueError(f"chase step: t_s = {t_s} is before the last step {self._last_t_s}")
+        dt = 0.0 if self._last_t_s is None else t_s - self._last_t_s
+        self._last_t_s = t_s
+
+        vectors = [np.asarray(v, dtype=np.float64).reshape(3) for v in (
+            inputs.station_pos_ned_m, inputs.station_vel_ned_mps,
+            inputs.vehicle_pos_ned_m, inputs.vehicle_vel_ned_mps)]
+        if not all(np.isfinite(v).all() for v in vectors):
+            zero = np.zeros(3)
+            return ChaseOutput(t_s, zero, zero, self.integral_ned_m_s, False, False, False)
+        station_pos, station_vel, pos, vel = vectors
+
+        with np.errstate(over="ignore", invalid="ignore"):  # absurd but finite inputs
+            e = station_pos - pos  # ᵗr − ᵇr
+            e_dot = station_vel - vel  # ᵗṙ − ᵇṙ: the target velocity as feed-forward (eq. 40)
+            candidate = np.clip(self._integral + e * dt, -self._i_limit, self._i_limit)
+            pd = self._kp * e + self._kd * e_dot
+            raw = pd + self._ki * candidate  # eq. 38
+
+            sat_h = not math.hypot(float(raw[0]), float(raw[1])) <= self._a_h
+            sat_v = not abs(float(raw[2])) <= self._a_v
+            # anti-windup: integrate only where the output does not saturate
+            if not sat_h and np.isfinite(candidate[:2]).all():
+                self._integral[:2] = candidate[:2]
+            if not sat_v and math.isfinite(float(candidate[2])):
+                self._integral[2] = candidate[2]
+            u = pd + self._ki * self._integral
+        # an overflowed axis saturates towards its sign (inf − inf: that axis commands nothing)
+        if not np.isfinite(u).all():
+            u = np.nan_to_num(u, nan=0.0, posinf=1e300, neginf=-1e300)
+        ax, ay, _ = limit_norm(float(u[0]), float(u[1]), self._a_h)
+        az = min(max(float(u[2]), -self._a_v), self._a_v)
+        return ChaseOutput(
+            t_s, np.array([ax, ay, az]), e, self.integral_ned_m_s, sat_h, sat_v, True
+        )

@@ -1,0 +1,216 @@
+"""Setpoints towards the autopilot, and the clamp every one of them passes through.
+
+Two kinds, as the autopilot port offers them:
+
+- ``ACCELERATION``: the paper's interface, a commanded NED acceleration r̈ᵈ (eq. 38 or the
+  DDP's control u, eq. 17) that the attitude loop (eq. 41–46) or PX4's offboard
+  ``set_acceleration_ned`` turns into attitude and thrust. Gravity is not included: zero means
+  "keep the current velocity".
+- ``PVA``: position, velocity and acceleration from the plan, for autopilots whose own position
+  loop should close the gap.
+
+:func:`clamp_setpoint` is the last thing between a core and the autopilot. Whatever comes in
+(NaN, ±inf, 1e308), what goes out is finite and within ``profile.safety``'s limits; a setpoint
+with any non-finite number is replaced as a whole by a safe hold and flagged.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from enum import Enum
+
+import numpy as np
+from numpy.typing import NDArray
+
+from companion.geometry import wrap_angle
+from companion.profile import Safety
+
+FloatArray = NDArray[np.float64]
+
+
+class SetpointKind(Enum):
+    ACCELERATION = "acceleration"
+    PVA = "pva"
+
+
+@dataclass(frozen=True)
+class Setpoint:
+    """One setpoint at ``t_s``. ``pos_ned_m`` and ``vel_ned_mps`` are set for PVA only."""
+
+    t_s: float
+    kind: SetpointKind
+    accel_ned_mps2: FloatArray
+    yaw_rad: float
+    pos_ned_m: FloatArray | None = None
+    vel_ned_mps: FloatArray | None = None
+
+
+class ClampFlag(Enum):
+    """What :func:`clamp_setpoint` had to change."""
+
+    NON_FINITE = "non_finite"  # replaced by a hold setpoint
+    HORIZONTAL_ACCEL = "horizontal_accel"
+    VERTICAL_ACCEL = "vertical_accel"
+    HORIZONTAL_SPEED = "horizontal_speed"
+    VERTICAL_SPEED = "vertical_speed"
+    ALTITUDE = "altitude"
+
+
+@dataclass(frozen=True)
+class ClampedSetpoint:
+    setpoint: Setpoint
+    flags: frozenset[ClampFlag] = field(default_factory=frozenset)
+
+    @property
+    def replaced(self) -> bool:
+        return ClampFlag.NON_FINITE in self.flags
+
+
+def _all_finite(*values: object) -> bool:
+    for v in values:
+        if v is None:
+            continue
+        a = np.asarray(v, dtype=np.float64)
+        if a.size == 0 or not np.isfinite(a).all():
+            return False
+    return True
+
+
+def _vec3(v: FloatArray | None) -> FloatArray | None:
+    if v is None:
+        return None
+    a = np.asarray(v, dtype=np.float64).reshape(-1)
+    if a.shape != (3,):
+        raise ValueError(f"a setpoint vector must have 3 entries (NED), got shape {a.shape}")
+    return a
+
+
+def limit_norm(x: float, y: float, limit: float) -> tuple[float, float, bool]:
+    """(x, y) scaled down to norm ≤ ``limit``; overflow-safe for finite inputs up to 1.8e308."""
+    m = max(abs(x), abs(y))
+    if m == 0.0:
+        return 0.0, 0.0, False
+    ux, uy = x / m, y / m  # |u|∞ = 1: no overflow below
+    n_u = math.hypot(ux, uy)
+    if m * n_u <= limit:  # python float: overflows to inf, never raises
+        return x, y, False
+    s = limit / n_u * (1.0 - 1e-12)
+    return ux * s, uy * s, True
+
+
+def _limit_horizontal(v: FloatArray, limit: float) -> tuple[FloatArray, bool]:
+    x, y, hit = limit_norm(float(v[0]), float(v[1]), limit)
+    return np.array([x, y, float(v[2])]), hit
+
+
+def _limit_vertical(v: FloatArray, down_max: float, up_max: float) -> tuple[FloatArray, bool]:
+    """NED z within [-up_max, down_max]."""
+    z = float(v[2])
+    zc = min(max(z, -up_max), down_max)
+    return np.array([float(v[0]), float(v[1]), zc]), zc != z
+
+
+def hold_setpoint(
+    t_s: float, kind: SetpointKind, yaw_rad: float, hold_pos_ned_m: FloatArray | None = None
+) -> Setpoint:
+    """The safe hold: zero acceleration, and for PVA the given position at rest.
+
+    A PVA hold without a finite position to hold falls back to zero acceleration.
+    """
+    t = t_s if math.isfinite(t_s) else 0.0
+    yaw = wrap_angle(yaw_rad) if math.isfinite(yaw_rad) else 0.0
+    if kind is SetpointKind.PVA and hold_pos_ned_m is not None and _all_finite(hold_pos_ned_m):
+        pos = _vec3(hold_pos_ned_m)
+        return Setpoint(t, SetpointKind.PVA, np.zeros(3), yaw, pos, np.zeros(3))
+    return Setpoint(t, SetpointKind.ACCELERATION, np.zeros(3), yaw)
+
+
+def clamp_setpoint(
+    sp: Setpoint,
+    safety: Safety,
+    *,
+    hold_pos_ned_m: FloatArray | None = None,
+    hold_yaw_rad: float = 0.0,
+    vehicle_vel_ned_mps: FloatArray | None = None,
+    ground_down_m: float | None = None,
+) -> ClampedSetpoint:
+    """``sp`` made safe: finite and within ``safety``'s limits.
+
+    - any non-finite number (time, acceleration, position, velocity, yaw) → the whole setpoint
+      is replaced by :func:`hold_setpoint` (at ``hold_pos_ned_m``, ``hold_yaw_rad``);
+    - horizontal acceleration norm ≤ ``max_horizontal_accel_mps2`` (direction kept), vertical
+      acceleration within ±``max_vertical_accel_mps2``;
+    - PVA velocity: horizontal norm ≤ ``max_horizontal_speed_mps``, climb ≤ ``max_climb_mps``,
+      descent ≤ ``max_descent_mps``;
+    - with ``vehicle_vel_ned_mps`` (an acceleration setpoint's speed governor): no acceleration
+      component that would push a speed already at its limit further beyond it;
+    - with ``ground_down_m`` (NED z of the ground), a PVA position no higher than
+      ``max_altitude_m`` above it.
+    """
+    accel = _vec3(sp.accel_ned_mps2)
+    pos, vel = _vec3(sp.pos_ned_m), _vec3(sp.vel_ned_mps)
+    flags: set[ClampFlag] = set()
+    pva_complete = sp.kind is not SetpointKind.PVA or (pos is not None and vel is not None)
+    if not (pva_complete and _all_finite(sp.t_s, sp.yaw_rad, accel, pos, vel)):
+        hold = hold_setpoint(sp.t_s, sp.kind, hold_yaw_rad, hold_pos_ned_m)
+        return ClampedSetpoint(hold, frozenset({ClampFlag.NON_FINITE}))
+    assert accel is not None
+
+    accel, hit = _limit_horizontal(accel, safety.max_horizontal_accel_mps2)
+    if hit:
+        flags.add(ClampFlag.HORIZONTAL_ACCEL)
+    a_v = safety.max_vertical_accel_mps2
+    accel, hit = _limit_vertical(accel, a_v, a_v)
+    if hit:
+        flags.add(ClampFlag.VERTICAL_ACCEL)
+
+    if vehicle_vel_ned_mps is not None and _all_finite(vehicle_vel_ned_mps):
+        # after the norm limits: the governor only removes components, so they still hold
+        accel, hit_h, hit_v = _speed_governor(accel, _vec3(vehicle_vel_ned_mps), safety)
+        if hit_h:
+            flags.add(ClampFlag.HORIZONTAL_SPEED)
+        if hit_v:
+            flags.add(ClampFlag.VERTICAL_SPEED)
+
+    if sp.kind is SetpointKind.PVA:
+        assert pos is not None and vel is not None
+        vel, hit = _limit_horizontal(vel, safety.max_horizontal_speed_mps)
+        if hit:
+            flags.add(ClampFlag.HORIZONTAL_SPEED)
+        vel, hit = _limit_vertical(vel, safety.max_descent_mps, safety.max_climb_mps)
+        if hit:
+            flags.add(ClampFlag.VERTICAL_SPEED)
+        if ground_down_m is not None and math.isfinite(ground_down_m):
+            ceiling_z = ground_down_m - safety.max_altitude_m
+            if pos[2] < ceiling_z:
+                pos = np.array([pos[0], pos[1], ceiling_z])
+                flags.add(ClampFlag.ALTITUDE)
+
+    out = Setpoint(sp.t_s, sp.kind, accel, wrap_angle(sp.yaw_rad), pos, vel)
+    return ClampedSetpoint(out, frozenset(flags))
+
+
+def _speed_governor(
+    accel: FloatArray, vel: FloatArray | None, safety: Safety
+) -> tuple[FloatArray, bool, bool]:
+    """Remove acceleration that would increase a speed already at or beyond its limit."""
+    assert vel is not None
+    a = accel.copy()
+    hit_h = False
+    vx, vy = float(vel[0]), float(vel[1])
+    speed_h = math.hypot(vx, vy)
+    if speed_h >= safety.max_horizontal_speed_mps and math.isfinite(speed_h):
+        ex, ey = vx / speed_h, vy / speed_h
+        along = float(a[0]) * ex + float(a[1]) * ey
+        if along > 0.0:
+            a[0] -= along * ex
+            a[1] -= along * ey
+            hit_h = True
+    vz = float(vel[2])
+    hit_v = (vz >= safety.max_descent_mps and a[2] > 0.0) or (
+        vz <= -safety.max_climb_mps and a[2] < 0.0
+    )
+    if hit_v:
+        a[2] = 0.0
+    return a, hit_h, hit_v

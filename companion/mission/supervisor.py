@@ -1,0 +1,625 @@
+"""The landing supervisor: a small state machine with a pure ``step(inputs, t_s)``.
+
+Each step: apply the operator's commands (:func:`~companion.mission.events.command_decision`),
+categorise the inputs into :class:`~companion.mission.events.Event` s, take the first one (in
+priority order) that the event table (:data:`~companion.mission.events.EVENT_TRANSITIONS`) maps
+to a transition, then produce the setpoint of the state it is in: the hover chase (eq. 38–40)
+while taking off, hovering, tracking and aborting, the planner's command in approach and final,
+nothing on the ground. Every setpoint passes :func:`~companion.control.setpoint.clamp_setpoint`.
+
+It imports no tracker, planner or simulator: it reads their outputs through the Protocols
+:class:`TargetEstimateLike` and :class:`PlannerOutputLike`. States, events and reasons:
+docs/supervisor.md.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from enum import Enum
+from typing import Protocol
+
+import numpy as np
+from numpy.typing import NDArray
+
+from companion.control.chase import ChaseInputs, HoverChase, pad_station
+from companion.control.setpoint import (
+    ClampFlag,
+    Setpoint,
+    SetpointKind,
+    clamp_setpoint,
+)
+from companion.geometry import quat_to_euler, rot_z
+from companion.messages import VehicleState
+from companion.mission.events import (
+    EVENT_PRIORITY,
+    TRACKED,
+    Command,
+    CommandDecision,
+    Conditions,
+    Event,
+    Reason,
+    Refusal,
+    State,
+    TrackingPhase,
+    command_decision,
+    event_transition,
+)
+from companion.profile import Profile
+
+FloatArray = NDArray[np.float64]
+
+
+# --- what the supervisor reads -----------------------------------------------------------
+
+
+class TargetEstimateLike(Protocol):
+    """The tracker's primary estimate (companion.tracking.bank.TargetEstimate has these)."""
+
+    @property
+    def t_s(self) -> float: ...
+    @property
+    def pos_ned_m(self) -> FloatArray: ...
+    @property
+    def vel_ned_mps(self) -> FloatArray: ...
+    @property
+    def heading_rad(self) -> float: ...
+    @property
+    def speed_mps(self) -> float: ...
+    @property
+    def covariance(self) -> FloatArray:
+        """State covariance whose top-left 2×2 block is the (north, east) position, m²."""
+    @property
+    def confidence(self) -> float: ...
+    @property
+    def since_update_s(self) -> float: ...
+
+
+class PlanArraysLike(Protocol):
+    """A plan's arrays (companion.planning.ddp.Plan): ``times_s`` (N+1,) relative to the plan's
+    start, ``states`` (6, N+1) NED position and velocity, ``controls`` (3, N) NED accelerations
+    held over each step."""
+
+    @property
+    def times_s(self) -> FloatArray: ...
+    @property
+    def states(self) -> FloatArray: ...
+    @property
+    def controls(self) -> FloatArray: ...
+
+
+class PlannerOutputLike(Protocol):
+    """The receding-horizon planner's output (companion.planning.receding.PlannerOutput has
+    all but ``ok``): produced at ``t_s``; ``plan`` (None before the first good solve) starts
+    at the absolute time ``plan_t0_s``; ``ok`` is False when planning failed; ``latched`` once
+    the plan lands within its horizon (eq. 32) and is to be flown to the end."""
+
+    @property
+    def t_s(self) -> float: ...
+    @property
+    def ok(self) -> bool: ...
+    @property
+    def latched(self) -> bool: ...
+    @property
+    def plan_t0_s(self) -> float: ...
+    @property
+    def plan(self) -> PlanArraysLike | None: ...
+
+
+class StartMode(Enum):
+    GROUND = "ground"  # idle, waiting for arm and takeoff
+    HOVER = "hover"  # already flying: hover where the first vehicle state is
+
+
+@dataclass(frozen=True)
+class SupervisorInputs:
+    """One step's inputs. ``vehicle`` None means no telemetry; ``target`` None no track;
+    ``plan`` is the newest planner output (or None); ``contact`` from the landing-gear /
+    landed detector; ``link_ok`` the autopilot link, ``camera_ok`` frames arriving."""
+
+    vehicle: VehicleState | None
+    target: TargetEstimateLike | None = None
+    plan: PlannerOutputLike | None = None
+    contact: bool = False
+    link_ok: bool = True
+    camera_ok: bool = True
+    commands: tuple[Command, ...] = ()
+
+
+# --- what it says ----------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Transition:
+    t_s: float
+    from_state: State
+    to_state: State
+    reason: Reason
+
+
+@dataclass(frozen=True)
+class CommandResult:
+    t_s: float
+    command: Command
+    accepted: bool
+    refusal: Refusal | None = None
+    pending: bool = False
+
+
+@dataclass(frozen=True)
+class SupervisorOutput:
+    """``setpoint`` is None on the ground and after touchdown (then ``motors_armed`` is False:
+    cut the motors). ``run_planner`` tells the runner to call the planner (approach only)."""
+
+    t_s: float
+    state: State
+    phase: TrackingPhase | None
+    setpoint: Setpoint | None
+    setpoint_flags: frozenset[ClampFlag]
+    motors_armed: bool
+    run_planner: bool
+    land_pending: bool
+    events: tuple[Event, ...]
+    transitions: tuple[Transition, ...]
+    command_results: tuple[CommandResult, ...]
+
+
+# --- helpers -----------------------------------------------------------------------------
+
+
+def _finite_array(a: object) -> bool:
+    try:
+        arr = np.asarray(a, dtype=np.float64)
+    except (TypeError, ValueError):
+        return False
+    return bool(arr.size > 0 and np.isfinite(arr).all())
+
+
+def estimate_usable(est: TargetEstimateLike | None) -> bool:
+    """An estimate with finite numbers everywhere the supervisor reads."""
+    if est is None:
+        return False
+    return _finite_array(
+        [est.t_s, est.heading_rad, est.speed_mps, est.confidence, est.since_update_s]
+    ) and _finite_array(est.pos_ned_m) and _finite_array(est.vel_ned_mps) and _finite_array(
+        est.covariance
+    )
+
+
+def position_std_m(est: TargetEstimateLike) -> float:
+    """√ of the largest eigenvalue of the horizontal position covariance (closed form, 2×2)."""
+    c = np.asarray(est.covariance, dtype=np.float64)
+    if c.ndim != 2 or c.shape[0] < 2 or c.shape[1] < 2:
+        return math.inf
+    a, d, b = float(c[0, 0]), float(c[1, 1]), 0.5 * float(c[0, 1] + c[1, 0])
+    largest = 0.5 * (a + d) + math.hypot(0.5 * (a - d), b)
+    return math.sqrt(max(0.0, largest))
+
+
+@dataclass(frozen=True)
+class _PadNow:
+    pos_ned_m: FloatArray
+    vel_ned_mps: FloatArray
+    heading_rad: float
+
+
+class Supervisor:
+    """The landing state machine. Holds its state, timers and the chase integral; takes time
+    from its inputs only."""
+
+    def __init__(
+        self, profile: Profile, start: StartMode = StartMode.GROUND, ground_down_m: float = 0.0
+    ) -> None:
+        self.profile = profile
+        self._cfg = profile.supervisor
+        self._kind = (
+            SetpointKind.PVA if profile.autopilot.setpoint == "pva" else SetpointKind.ACCELERATION
+        )
+        self._chase = HoverChase(profile.control, profile.safety)
+        self._envelope_mps = min(
+            profile.target.max_speed_mps,
+            profile.safety.max_horizontal_speed_mps - self._cfg.envelope_margin_mps,
+        )
+        self.state = State.HOVER if start is StartMode.HOVER else State.IDLE
+        self._ground_z = ground_down_m
+        self._entered_t_s: float | None = None
+        self._yaw_hold_rad: float | None = None
+        self._home_ned_m: FloatArray | None = None
+        self._hold_ned_m: FloatArray | None = None  # hover / search / abort-hold station
+        self._abort_z_m: float | None = None
+        self._land_pending = False
+        self._track_established = False  # confident once since entering tracking
+        self._last_pad: TargetEstimateLike | None = None  # newest usable estimate
+        self._last_pad_update_t_s: float | None = None  # time of its last measurement
+        self._latched: PlannerOutputLike | None = None  # final: the plan flown to the end
+        self._approach_plan: PlannerOutputLike | None = None  # approach: the newest usable plan
+        self._fresh_latched: PlannerOutputLike | None = None  # this step's latched plan, if any
+        self._chase_key: object = None
+        self._est_confident = False  # this step's estimate is confident
+        self._last_t_s: float | None = None
+
+    @property
+    def envelope_mps(self) -> float:
+        """The fastest platform this airframe follows (profile.target, profile.safety)."""
+        return self._envelope_mps
+
+    # --- the step ------------------------------------------------------------------------
+
+    def step(self, inputs: SupervisorInputs, t_s: float) -> SupervisorOutput:
+        if not math.isfinite(t_s):
+            raise ValueError(f"supervisor step: t_s = {t_s} is not finite")
+        if self._last_t_s is not None and t_s < self._last_t_s:
+            raise ValueError(f"supervisor step: t_s = {t_s} is before the last step {self._last_t_s}")
+        self._last_t_s = t_s
+        if self._entered_t_s is None:
+            self._entered_t_s = t_s
+
+        vehicle = inputs.vehicle if inputs.vehicle is not None and inputs.vehicle.is_finite() else None
+        est = inputs.target if estimate_usable(inputs.target) else None
+        self._est_confident = est is not None and self._confident(est)
+        self._anchor(vehicle)
+        if est is not None:
+            self._remember(est, t_s)
+        transitions: list[Transition] = []
+
+        results = []
+        for command in inputs.commands:
+            decision = command_decision(self.state, command, self._conditions(inputs, vehicle, est))
+            results.append(self._apply_command(command, decision, t_s, vehicle, transitions))
+
+        events = self._events(inputs, vehicle, est, t_s)
+        for event in events:
+            to = event_transition(self.state, event, self._land_pending)
+            if to is not None:
+                self._enter(to, Reason.of(event), t_s, vehicle, transitions)
+                break
+
+        setpoint, flags, phase = self._setpoint(vehicle, est, t_s)
+        return SupervisorOutput(
+            t_s=t_s,
+            state=self.state,
+            phase=phase,
+            setpoint=setpoint,
+            setpoint_flags=flags,
+            motors_armed=self.state not in (State.IDLE, State.TOUCHDOWN, State.LANDED),
+            run_planner=self.state is State.APPROACH,
+            land_pending=self._land_pending,
+            events=events,
+            transitions=tuple(transitions),
+            command_results=tuple(results),
+        )
+
+    # --- commands and transitions ----------------------------------------------------------
+
+    def _conditions(
+        self, inputs: SupervisorInputs, vehicle: VehicleState | None, est: TargetEstimateLike | None
+    ) -> Conditions:
+        return Conditions(
+            link_ok=inputs.link_ok,
+            camera_ok=inputs.camera_ok,
+            telemetry_ok=vehicle is not None,
+            track_confident=self._est_confident,
+            land_pending=self._land_pending,
+        )
+
+    def _apply_command(
+        self,
+        command: Command,
+        d: CommandDecision,
+        t_s: float,
+        vehicle: VehicleState | None,
+        transitions: list[Transition],
+    ) -> CommandResult:
+        if d.accepted and d.pending:
+            self._land_pending = True
+        if d.accepted and d.to is not None and d.reason is not None:
+            self._enter(d.to, d.reason, t_s, vehicle, transitions)
+        return CommandResult(t_s, command, d.accepted, d.refusal, d.pending)
+
+    def _enter(
+        self,
+        to: State,
+        reason: Reason,
+        t_s: float,
+        vehicle: VehicleState | None,
+        transitions: list[Transition],
+    ) -> None:
+        transitions.append(Transition(t_s, self.state, to, reason))
+        came_from = self.state
+        self.state = to
+        self._entered_t_s = t_s
+        self._chase_key = None  # a new station: a fresh integral
+        if to is not State.TRACKING:
+            self._land_pending = False
+        if to is State.TRACKING and came_from not in TRACKED:
+            self._track_established = False
+        if to is State.ARMED and vehicle is not None:
+            self._home_ned_m = vehicle.pos_ned_m.astype(np.float64).copy()
+            self._ground_z = float(vehicle.pos_ned_m[2])
+            self._yaw_hold_rad = quat_to_euler(vehicle.q_world_body)[2]
+        if to is State.HOVER:
+            self._hold_ned_m = self._takeoff_station() if came_from is State.TAKEOFF else (
+                None if vehicle is None else vehicle.pos_ned_m.astype(np.float64).copy()
+            )
+        if to is State.ABORT_HOLD:
+            self._hold_ned_m = None if vehicle is None else vehicle.pos_ned_m.astype(float).copy()
+        if to is State.ABORTING:
+            self._abort_z_m = None
+            self._anchor(vehicle)
+        if to is State.APPROACH:
+            self._approach_plan = None
+        if to is State.FINAL:
+            self._latched = self._fresh_latched
+        elif to is not State.TOUCHDOWN:
+            self._latched = None
+
+    def _anchor(self, vehicle: VehicleState | None) -> None:
+        """Fill in the references a state needs once telemetry is there."""
+        if vehicle is None:
+            return
+        if self._yaw_hold_rad is None:
+            self._yaw_hold_rad = quat_to_euler(vehicle.q_world_body)[2]
+        if self._hold_ned_m is None and self.state in (State.HOVER, State.ABORT_HOLD):
+            self._hold_ned_m = vehicle.pos_ned_m.astype(np.float64).copy()
+        if self._home_ned_m is None:
+            self._home_ned_m = vehicle.pos_ned_m.astype(np.float64).copy()
+        if self.state is State.ABORTING and self._abort_z_m is None:
+            climb_z = float(vehicle.pos_ned_m[2]) - self.profile.safety.abort_climb_m
+            ceiling_z = self._ground_z - self.profile.safety.max_altitude_m
+            self._abort_z_m = max(climb_z, ceiling_z)
+
+    def _remember(self, est: TargetEstimateLike, t_s: float) -> None:
+        self._last_pad = est
+        self._last_pad_update_t_s = t_s - est.since_update_s
+
+    # --- events ------------------------------------------------------------------------------
+
+    def _confident(self, est: TargetEstimateLike) -> bool:
+        return (
+            est.confidence >= self._cfg.min_confidence
+            and position_std_m(est) <= self.profile.tracker.confident_position_std_m
+            and est.since_update_s <= self._cfg.track_lost_after_s
+        )
+
+    def _events(
+        self,
+        inputs: SupervisorInputs,
+        vehicle: VehicleState | None,
+        est: TargetEstimateLike | None,
+        t_s: float,
+    ) -> tuple[Event, ...]:
+        cfg, found = self._cfg, set()
+        if inputs.contact:
+            found.add(Event.CONTACT)
+        if vehicle is None:
+            found.add(Event.TELEMETRY_INVALID)
+        if not inputs.link_ok:
+            found.add(Event.LINK_LOST)
+        if not inputs.camera_ok:
+            found.add(Event.CAMERA_LOST)
+
+        if self.state in TRACKED:
+            if self._est_confident:
+                found.add(Event.TRACK_CONFIDENT)
+                self._track_established = True
+            if self._track_established:
+                found |= self._track_events(est, t_s)
+
+        pad = self._pad_now(t_s)
+        descending = self.state in (State.APPROACH, State.FINAL)
+        if descending and vehicle is not None and pad is not None and self._would_miss_platform(
+            vehicle, pad
+        ):
+            found.add(Event.NO_PAD_BELOW)
+        found |= self._plan_events(inputs.plan, t_s)
+
+        if vehicle is not None:
+            z, speed = float(vehicle.pos_ned_m[2]), math.hypot(*map(float, vehicle.vel_ned_mps))
+            settled = speed <= cfg.settled_speed_mps
+            tol = cfg.takeoff_tolerance_m
+            if self.state is State.TAKEOFF and settled and abs(
+                z - float(self._takeoff_station()[2])
+            ) <= tol:
+                found.add(Event.TAKEOFF_REACHED)
+            abort_z = self._abort_z_m
+            if self.state is State.ABORTING and settled and abort_z is not None and z <= abort_z + tol:
+                found.add(Event.ABORT_CLIMB_DONE)
+        entered = self._entered_t_s if self._entered_t_s is not None else t_s
+        if self.state is State.TOUCHDOWN and t_s - entered >= cfg.touchdown_settle_s:
+            found.add(Event.TOUCHDOWN_SETTLED)
+        return tuple(e for e in EVENT_PRIORITY if e in found)
+
+    def _track_events(self, est: TargetEstimateLike | None, t_s: float) -> set[Event]:
+        cfg = self._cfg
+        lost_after_s = cfg.final_blind_s if self.state is State.FINAL else cfg.track_lost_after_s
+        found: set[Event] = set()
+        if est is None:
+            # final: fly on the last prediction until the blind time runs out
+            last = self._last_pad_update_t_s
+            if self.state is not State.FINAL or last is None or t_s - last > lost_after_s:
+                found.add(Event.TRACK_LOST)
+            return found
+        if est.since_update_s > lost_after_s:
+            found.add(Event.TRACK_LOST)
+        if position_std_m(est) > cfg.max_position_std_m:
+            found.add(Event.TRACK_UNCERTAIN)
+        if est.speed_mps > self._envelope_mps:
+            found.add(Event.PLATFORM_OUT_OF_ENVELOPE)
+        return found
+
+    def _plan_events(self, out: PlannerOutputLike | None, t_s: float) -> set[Event]:
+        cfg, found = self._cfg, set()
+        entered = self._entered_t_s if self._entered_t_s is not None else t_s
+        self._fresh_latched = None
+        if self.state is State.APPROACH:
+            # outputs made before this approach began are not about it
+            current = out is not None and _finite_array(out.t_s) and out.t_s >= entered - 1e-9
+            if out is not None and current and not out.ok:
+                found.add(Event.PLAN_FAILED)
+            elif out is not None and current and _plan_usable(out, entered):
+                self._approach_plan = out
+                if t_s - out.plan_t0_s > cfg.plan_max_age_s:
+                    found.add(Event.PLAN_FAILED)  # the planner stopped delivering new plans
+                elif out.latched:
+                    self._fresh_latched = out
+                    found.add(Event.PLAN_LATCHED)
+            elif t_s - entered > cfg.plan_max_age_s:
+                found.add(Event.PLAN_FAILED)  # no usable plan since the approach began
+        latched = self._latched
+        if self.state is State.FINAL and latched is not None and latched.plan is not None:
+            end_s = latched.plan_t0_s + float(latched.plan.times_s[-1])
+            if t_s > end_s + cfg.final_overrun_s:
+                found.add(Event.PLAN_FAILED)  # the latched plan ended long ago, no contact
+        return found
+
+    def _pad_now(self, t_s: float) -> _PadNow | None:
+        """The newest estimate, predicted at constant velocity to ``t_s``."""
+        est = self._last_pad
+        if est is None:
+            return None
+        vel = np.asarray(est.vel_ned_mps, dtype=np.float64)
+        pos = np.asarray(est.pos_ned_m, dtype=np.float64) + vel * max(0.0, t_s - est.t_s)
+        return _PadNow(pos, vel, float(est.heading_rad))
+
+    def _would_miss_platform(self, vehicle: VehicleState, pad: _PadNow) -> bool:
+        """Descending below ``no_pad_check_height_m`` over the pad, where would it touch down?"""
+        height_m = float(pad.pos_ned_m[2] - vehicle.pos_ned_m[2])  # NED: above is positive
+        descent_mps = float(vehicle.vel_ned_mps[2] - pad.vel_ned_mps[2])
+        if height_m >= self._cfg.no_pad_check_height_m or descent_mps <= 0.0:
+            return False
+        t_touch = max(0.0, height_m) / descent_mps
+        rel = (vehicle.pos_ned_m - pad.pos_ned_m) + (vehicle.vel_ned_mps - pad.vel_ned_mps) * t_touch
+        rel_pad = rot_z(pad.heading_rad).T @ rel  # in the platform's heading frame
+        half_length = 0.5 * self.profile.pad.platform_length_m
+        half_width = 0.5 * self.profile.pad.platform_width_m
+        return bool(abs(rel_pad[0]) > half_length or abs(rel_pad[1]) > half_width)
+
+    # --- setpoints -----------------------------------------------------------------------
+
+    def _takeoff_station(self) -> FloatArray:
+        home = self._home_ned_m if self._home_ned_m is not None else np.zeros(3)
+        return home + np.array([0.0, 0.0, -self.profile.autopilot.takeoff_altitude_m])
+
+    def _setpoint(
+        self, vehicle: VehicleState | None, est: TargetEstimateLike | None, t_s: float
+    ) -> tuple[Setpoint | None, frozenset[ClampFlag], TrackingPhase | None]:
+        state = self.state
+        phase = None
+        if state is State.TRACKING:
+            phase = TrackingPhase.CHASE if est is not None else TrackingPhase.SEARCH
+        if state in (State.IDLE, State.ARMED, State.TOUCHDOWN, State.LANDED):
+            return None, frozenset(), phase
+        yaw = self._yaw_hold_rad if self._yaw_hold_rad is not None else 0.0
+        if vehicle is None:
+            clamped = clamp_setpoint(
+                Setpoint(t_s, SetpointKind.ACCELERATION, np.full(3, np.nan), yaw), self.profile.safety,
+                hold_yaw_rad=yaw,
+            )
+            return clamped.setpoint, clamped.flags, phase
+
+        raw = None
+        if state in (State.APPROACH, State.FINAL):
+            plan = self._latched if state is State.FINAL else self._approach_plan
+            if plan is not None:
+                raw = _sample_plan(plan, t_s, self._kind, yaw)
+        if raw is None:
+            station, station_vel, key = self._station(vehicle, t_s, phase)
+            raw = self._chase_setpoint(station, station_vel, key, vehicle, t_s, yaw)
+        clamped = clamp_setpoint(
+            raw,
+            self.profile.safety,
+            hold_pos_ned_m=vehicle.pos_ned_m,
+            hold_yaw_rad=yaw,
+            vehicle_vel_ned_mps=vehicle.vel_ned_mps if raw.kind is SetpointKind.ACCELERATION else None,
+            ground_down_m=self._ground_z,
+        )
+        return clamped.setpoint, clamped.flags, phase
+
+    def _station(
+        self, vehicle: VehicleState, t_s: float, phase: TrackingPhase | None
+    ) -> tuple[FloatArray, FloatArray, object]:
+        """Where the chase loop should hold the vehicle now, how fast that point moves, and a
+        key that changes whenever the station's kind changes (to reset the integral)."""
+        state, zero = self.state, np.zeros(3)
+        pad = self._pad_now(t_s)
+        if state is State.TAKEOFF:
+            return self._takeoff_station(), zero, state
+        if state is State.ABORTING:
+            abort_z = self._abort_z_m if self._abort_z_m is not None else float(vehicle.pos_ned_m[2])
+            # horizontally the station follows the vehicle: the loop only brakes (k_d term)
+            station = np.array([vehicle.pos_ned_m[0], vehicle.pos_ned_m[1], abort_z])
+            return station, zero, state
+        if state in (State.APPROACH, State.FINAL) and pad is not None:
+            if state is State.FINAL:  # past the latched plan's end: settle onto the pad
+                station = pad.pos_ned_m + np.array([0.0, 0.0, self._cfg.final_press_m])
+                return station, _flat(pad.vel_ned_mps), (state, "press")
+            station = pad_station(pad.pos_ned_m, pad.heading_rad, self.profile.control.chase_offset_m)
+            return station, _flat(pad.vel_ned_mps), (state, "chase")
+        if state is State.TRACKING and phase is TrackingPhase.CHASE and pad is not None:
+            station = pad_station(pad.pos_ned_m, pad.heading_rad, self.profile.control.chase_offset_m)
+            return station, _flat(pad.vel_ned_mps), (state, "chase")
+        hold = self._hold_ned_m if self._hold_ned_m is not None else vehicle.pos_ned_m
+        return np.asarray(hold, dtype=np.float64), zero, (state, "hold")
+
+    def _chase_setpoint(
+        self,
+        station: FloatArray,
+        station_vel: FloatArray,
+        key: object,
+        vehicle: VehicleState,
+        t_s: float,
+        yaw: float,
+    ) -> Setpoint:
+        if key != self._chase_key:
+            self._chase.reset()
+            self._chase_key = key
+        out = self._chase.step(
+            ChaseInputs(station, station_vel, vehicle.pos_ned_m, vehicle.vel_ned_mps), t_s
+        )
+        if self._kind is SetpointKind.PVA:  # the autopilot's position loop closes the gap
+            return Setpoint(t_s, SetpointKind.PVA, np.zeros(3), yaw, station, station_vel)
+        return Setpoint(t_s, SetpointKind.ACCELERATION, out.accel_ned_mps2, yaw)
+
+
+def _flat(v: FloatArray) -> FloatArray:
+    """Eq. 40: the station moves horizontally with the pad; its vertical velocity is zero."""
+    return np.array([float(v[0]), float(v[1]), 0.0])
+
+
+def _plan_usable(out: PlannerOutputLike, entered_t_s: float) -> bool:
+    """A plan made during this approach, with finite, consistently shaped arrays."""
+    plan = out.plan
+    if plan is None or not _finite_array(out.plan_t0_s) or out.plan_t0_s < entered_t_s - 1e-9:
+        return False
+    if not (_finite_array(plan.times_s) and _finite_array(plan.states)
+            and _finite_array(plan.controls)):
+        return False
+    n = np.shape(plan.controls)[-1]
+    return bool(np.shape(plan.controls) == (3, n) and np.shape(plan.states) == (6, n + 1)
+                and np.shape(plan.times_s) == (n + 1,) and n > 0)
+
+
+def _sample_plan(
+    out: PlannerOutputLike, t_s: float, kind: SetpointKind, yaw: float
+) -> Setpoint | None:
+    """The plan at ``t_s``: the control of the step containing it (zero-order hold) and, for
+    PVA, the state interpolated linearly. None past the plan's end."""
+    plan = out.plan
+    if plan is None:
+        return None
+    times = np.asarray(plan.times_s, dtype=np.float64)
+    controls = np.asarray(plan.controls, dtype=np.float64)
+    states = np.asarray(plan.states, dtype=np.float64)
+    tau = t_s - out.plan_t0_s
+    n = controls.shape[1]
+    if tau >= float(times[n]):
+        return None
+    # a step boundary reached up to 1 µs early (sums of 0.01 s) counts as reached
+    k = int(np.clip(np.searchsorted(times, tau + 1e-6, side="right") - 1, 0, n - 1))
+    accel = controls[:, k].copy()
+    if kind is SetpointKind.ACCELERATION:
+        return Setpoint(t_s, kind, accel, yaw)
+    span = float(times[k + 1] - times[k])
+    w = 0.0 if span <= 0.0 else min(1.0, max(0.0, (tau - float(times[k])) / span))
+    x = (1.0 - w) * states[:, k] + w * states[:, k + 1]
+    return Setpoint(t_s, kind, accel, yaw, x[:3].copy(), x[3:6].copy())
