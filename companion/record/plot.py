@@ -9,10 +9,10 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
 
-from companion.record.log import FlightLog  # noqa: E402
+from companion.record.log import FlightLog
 
 
 def lateral_offset_m(vehicle_ned: np.ndarray, pad_ned: np.ndarray, pad_yaw_rad: np.ndarray) -> np.ndarray:

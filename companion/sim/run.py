@@ -25,13 +25,9 @@ import numpy as np
 from companion.geometry import PinholeCamera
 from companion.messages import VehicleState
 from companion.mission.events import Command, State
-from companion.mission.supervisor import StartMode, Supervisor, SupervisorInputs, SupervisorOutput
-from companion.planning.receding import (
-    PlannerOutput,
-    PlannerStatus,
-    RecedingHorizonPlanner,
-    TargetPrediction,
-)
+from companion.mission.pipeline import LandingPipeline, PipelineInputs, PipelineOutput
+from companion.mission.supervisor import StartMode
+from companion.planning.receding import PlannerStatus
 from companion.profile import Profile, load_named_profile
 from companion.record.log import NAN3, FlightLog, PlanRecord
 from companion.sim.contact import ContactOutcome
@@ -41,14 +37,13 @@ from companion.sim.result import (
     PlannerStats,
     RunResult,
     SideBandExcess,
-    TrackingStats,
     Touchdown,
+    TrackingStats,
 )
 from companion.sim.scenario import Scenario, ScriptPlayer, load_scenario, load_scenario_profile
 from companion.sim.sensors import SensorConfig
 from companion.sim.world import CameraFrame, VehicleInit, World, WorldConfig
-from companion.tracking.bank import EKFBank, TargetEstimate
-from companion.vision.detect import make_detector
+from companion.tracking.bank import TargetEstimate
 
 # What the companion sees of its own vehicle: an autopilot's state estimate (GPS/IMU fused), at
 # 50 Hz with centimetre noise; the paper's GPS at 10 Hz feeds that estimator, not the companion.
@@ -58,36 +53,6 @@ DEFAULT_SENSORS = SensorConfig(
     velocity_noise_std_mps=(0.02, 0.02, 0.02),
     attitude_noise_std_deg=0.2,
 )
-
-_FAILED = {PlannerStatus.SOLVE_FAILED, PlannerStatus.INVALID_INPUT, PlannerStatus.NO_PLAN}
-
-
-@dataclass(frozen=True)
-class PlannerView:
-    """The planner's output as the supervisor reads it (``ok`` is derived from the status)."""
-
-    out: PlannerOutput
-
-    @property
-    def t_s(self) -> float:
-        return self.out.t_s
-
-    @property
-    def ok(self) -> bool:
-        return self.out.status not in _FAILED
-
-    @property
-    def latched(self) -> bool:
-        return self.out.latched
-
-    @property
-    def plan_t0_s(self) -> float:
-        return self.out.plan_t0_s
-
-    @property
-    def plan(self):  # type: ignore[no-untyped-def]
-        return self.out.plan
-
 
 @dataclass
 class RunOutput:
@@ -113,27 +78,12 @@ def world_config(scenario: Scenario, profile: Profile, sensors: SensorConfig) ->
     return WorldConfig(initial=init, platform=scenario.platform, wind=scenario.wind, sensors=sensors)
 
 
-def _prediction(bank: EKFBank, t_s: float, horizon_s: float) -> TargetPrediction | None:
-    """Eq. (20): the pad now and at t_s + t_f, from the primary track."""
-    now, final = bank.predict(t_s), bank.predict(t_s + horizon_s)
-    if now is None or final is None:
-        return None
-    return TargetPrediction(now.pos_ned_m, now.vel_ned_mps, final.pos_ned_m, final.vel_ned_mps,
-                            now.heading_rad)
-
-
-def _height_above_pad_m(state: VehicleState, camera: PinholeCamera, pad_down_m: float) -> float | None:
-    cam_down = float(state.pos_ned_m[2] + (state.R_world_body @ camera.t_body_cam_m)[2])
-    h = pad_down_m - cam_down
-    return h if h > 0.05 else None
-
-
 def run_scenario(
     scenario: Scenario,
     profile: Profile,
     *,
     seed: int | None = None,
-    frame_sink: "FrameSink | None" = None,
+    frame_sink: FrameSink | None = None,
     sensors: SensorConfig = DEFAULT_SENSORS,
 ) -> RunOutput:
     """Fly one scenario in the lockstep world; deterministic for (scenario, profile, seed)."""
@@ -143,13 +93,8 @@ def run_scenario(
     world = World(profile, world_config(scenario, profile, sensors), seed, render=True,
                   render_options=RenderOptions(distractors=scenario.clutter.distractors))
     camera = world.camera
-    detector = make_detector(camera, profile.pad, profile.detector)
-    bank = EKFBank(profile)
-    planner = RecedingHorizonPlanner(profile.planner, profile.safety, profile.pad)
-    supervisor = Supervisor(profile, start=StartMode(scenario.vehicle.start), ground_down_m=0.0)
+    pipeline = LandingPipeline(profile, start=StartMode(scenario.vehicle.start))
     script = ScriptPlayer(scenario.script)
-    pad_down = -profile.pad.platform_height_m
-    horizon_s = profile.planner.horizon_s
     band = profile.planner.constraints.side_band_m
     excess = SideBandExcess(band) if band is not None else None
 
@@ -157,7 +102,6 @@ def run_scenario(
     state = world.truth()
     frames: tuple[CameraFrame, ...] = ()
     platform = world.platform.state(0.0)
-    plan_view: PlannerView | None = None
     solve_times: list[float] = []
     failures = 0
     land_t: float | None = None
@@ -169,57 +113,36 @@ def run_scenario(
     outcome: Outcome | None = None
     reason = "timeout"
     touchdown: Touchdown | None = None
-    out: SupervisorOutput | None = None
     t = world.t_s
+
+    def record(o: PipelineOutput) -> None:
+        for tr in o.supervisor.transitions:
+            log.transitions.append((tr.t_s, tr.from_state.value, tr.to_state.value, tr.reason.value))
 
     while t < scenario.duration_s - 1e-9:
         # 1. perception: frames captured during a dropout never reach the detector
-        bank.add_pose(state)
-        dets_for_sink = []
-        stepped = False
-        for frame in frames:
-            if scenario.camera.dropped(frame.t_s):
-                continue
-            n_frames += 1
-            h = _height_above_pad_m(state, camera, pad_down)
-            dets = detector.detect(frame.image, frame.t_s, frame.frame_id, height_m=h)
-            n_dets += len(dets.candidates)
-            bank.step(dets, t)
-            stepped = True
-            dets_for_sink.append((frame, dets))
-        if not stepped:
-            bank.step(None, t)
-        est: TargetEstimate | None = bank.predict(t)
-
-        # 2. decision: the planner runs only when the supervisor asked for it last step
-        if out is not None and out.run_planner:
-            pred = _prediction(bank, t, horizon_s)
-            if pred is not None:
-                pout = planner.step(t, state.pos_ned_m, state.vel_ned_mps, pred)
-                if pout.solve is not None:
-                    solve_times.append(pout.solve.solve_time_s)
-                    failures += pout.status is PlannerStatus.SOLVE_FAILED
-                    if pout.plan is not None and pout.status is not PlannerStatus.SOLVE_FAILED:
-                        log.plans.append(PlanRecord(pout.plan_t0_s, pout.plan_t0_s + pout.plan.times_s,
-                                                    pout.plan.states[0:3, :].T.copy(), pout.latched))
-                plan_view = PlannerView(pout)
-        elif out is not None and out.state not in (State.APPROACH, State.FINAL):
-            if planner.latched or plan_view is not None:
-                planner.reset()
-            plan_view = None
-        commands = script.step(t, supervisor.state)
-        out = supervisor.step(
-            SupervisorInputs(vehicle=state, target=est, plan=plan_view,
-                             contact=world.resting and world.touchdown is not None,
-                             commands=commands),
-            t,
-        )
-        for cr in out.command_results:
-            if cr.command is Command.LAND and cr.accepted and land_t is None:
-                land_t = t
-        for tr in out.transitions:
-            log.transitions.append((tr.t_s, tr.from_state.value, tr.to_state.value, tr.reason.value))
-            reason = tr.reason.value
+        live = [f for f in frames if not scenario.camera.dropped(f.t_s)]
+        dets = tuple(pipeline.detect(f.image, f.t_s, f.frame_id, state) for f in live)
+        n_frames += len(live)
+        n_dets += sum(len(d.candidates) for d in dets)
+        # 2. the cores
+        po = pipeline.step(PipelineInputs(
+            t_s=t, vehicle=state, detections=dets, commands=script.step(t, pipeline.state),
+            contact=world.resting and world.touchdown is not None))
+        out, est = po.supervisor, po.estimate
+        record(po)
+        if out.transitions:
+            reason = out.transitions[-1].reason.value
+        if po.planner is not None and po.planner.solve is not None:
+            pout = po.planner
+            solve_times.append(pout.solve.solve_time_s)
+            failures += pout.status is PlannerStatus.SOLVE_FAILED
+            if pout.plan is not None and pout.status is not PlannerStatus.SOLVE_FAILED:
+                log.plans.append(PlanRecord(pout.plan_t0_s, pout.plan_t0_s + pout.plan.times_s,
+                                            pout.plan.states[0:3, :].T.copy(), pout.latched))
+        if land_t is None and any(cr.command is Command.LAND and cr.accepted
+                                  for cr in out.command_results):
+            land_t = t
 
         # 3. the world
         command = out.setpoint if out.motors_armed else None
@@ -247,8 +170,8 @@ def run_scenario(
         log.accel_cmd_ned_mps2.append(tuple(accel))
         log.state.append(out.state.value)
         if frame_sink is not None:
-            for frame, dets in dets_for_sink:
-                frame_sink.add(frame, dets, est, camera, state)
+            for frame, d in zip(live, dets, strict=True):
+                frame_sink.add(frame, d, est, camera, state)
         state, frames = ws.state, ws.frames
 
         if ws.touchdown is not None and touchdown is None:
@@ -263,18 +186,14 @@ def run_scenario(
             outcome = Outcome.LANDED if td.outcome is ContactOutcome.LANDED else Outcome.CRASHED
             reason = td.reason
             # let the supervisor see the contact and cut the motors, then stop
-            out = supervisor.step(SupervisorInputs(vehicle=ws.state, target=est, plan=plan_view,
-                                                   contact=True), t)
-            for tr in out.transitions:
-                log.transitions.append((tr.t_s, tr.from_state.value, tr.to_state.value,
-                                        tr.reason.value))
+            record(pipeline.step(PipelineInputs(t_s=t, vehicle=ws.state, contact=True)))
             break
         if out.state is State.ABORT_HOLD:
             outcome = Outcome.ABORTED
             break
 
     if outcome is None:
-        outcome, reason = Outcome.TIMEOUT, f"timeout in {supervisor.state.value}"
+        outcome, reason = Outcome.TIMEOUT, f"timeout in {pipeline.state.value}"
     result = RunResult(
         scenario=scenario.name,
         seed=seed,

@@ -1,0 +1,176 @@
+"""The companion's cores joined: detector → EKF bank → supervisor → planner → setpoint.
+
+One object that both runners drive, so a landing that works in the lockstep simulator is the
+same code on the drone: the simulator calls it from its loop, the service from its tasks, and
+replay from a flight log. Pure: time comes in as arguments, no clock, no I/O.
+
+Per position-loop period (``step``): the vehicle's reported state goes into the tracker's pose
+history; each new frame's detections update the EKF bank (at the frame's capture time); the
+planner replans (10 Hz) while the supervisor is in approach; the supervisor turns the operator
+commands, the track, the plan and the contact into a clamped setpoint.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from companion.geometry import PinholeCamera
+from companion.messages import Detections, VehicleState
+from companion.mission.events import Command, State
+from companion.mission.supervisor import (
+    PlanArraysLike,
+    StartMode,
+    Supervisor,
+    SupervisorInputs,
+    SupervisorOutput,
+)
+from companion.planning.receding import (
+    PlannerOutput,
+    PlannerStatus,
+    RecedingHorizonPlanner,
+    TargetPrediction,
+)
+from companion.profile import Profile
+from companion.tracking.bank import BankOutput, EKFBank, TargetEstimate
+from companion.vision.detect import PadDetector, make_detector
+
+_FAILED = {PlannerStatus.SOLVE_FAILED, PlannerStatus.INVALID_INPUT, PlannerStatus.NO_PLAN}
+
+
+@dataclass(frozen=True)
+class PlannerView:
+    """The planner's output as the supervisor reads it (``ok`` is derived from the status)."""
+
+    out: PlannerOutput
+
+    @property
+    def t_s(self) -> float:
+        return self.out.t_s
+
+    @property
+    def ok(self) -> bool:
+        return self.out.status not in _FAILED
+
+    @property
+    def latched(self) -> bool:
+        return self.out.latched
+
+    @property
+    def plan_t0_s(self) -> float:
+        return self.out.plan_t0_s
+
+    @property
+    def plan(self) -> PlanArraysLike | None:
+        return self.out.plan
+
+
+@dataclass(frozen=True)
+class PipelineInputs:
+    """Everything the cores read in one period; recorded for replay."""
+
+    t_s: float
+    vehicle: VehicleState | None
+    detections: tuple[Detections, ...] = ()
+    commands: tuple[Command, ...] = ()
+    contact: bool = False
+    link_ok: bool = True
+    camera_ok: bool = True
+
+
+@dataclass(frozen=True)
+class PipelineOutput:
+    """What the cores decided in one period."""
+
+    t_s: float
+    supervisor: SupervisorOutput
+    estimate: TargetEstimate | None
+    bank: BankOutput | None
+    planner: PlannerOutput | None  # a new planner output this period, or None
+
+    @property
+    def state(self) -> State:
+        return self.supervisor.state
+
+
+def camera_height_above_pad_m(state: VehicleState, camera: PinholeCamera,
+                              pad_down_m: float) -> float | None:
+    """The camera's height above the pad's plane (for the detector's size gate, eq. 1)."""
+    cam_down = float(state.pos_ned_m[2] + (state.R_world_body @ camera.t_body_cam_m)[2])
+    h = pad_down_m - cam_down
+    return h if h > 0.05 else None
+
+
+class LandingPipeline:
+    """The detector, the EKF bank, the planner and the supervisor of one flight."""
+
+    def __init__(self, profile: Profile, *, start: StartMode = StartMode.GROUND,
+                 detector: PadDetector | None = None, ground_down_m: float = 0.0) -> None:
+        self.profile = profile
+        self.camera = PinholeCamera.from_config(profile.camera)
+        self.detector = detector if detector is not None else make_detector(
+            self.camera, profile.pad, profile.detector)
+        self.bank = EKFBank(profile)
+        self.planner = RecedingHorizonPlanner(profile.planner, profile.safety, profile.pad)
+        self.supervisor = Supervisor(profile, start=start, ground_down_m=ground_down_m)
+        self.pad_down_m = -profile.pad.platform_height_m
+        self._plan_view: PlannerView | None = None
+        self._last: SupervisorOutput | None = None
+
+    @property
+    def state(self) -> State:
+        return self.supervisor.state
+
+    def detect(self, image: NDArray[np.uint8], t_s: float, frame_id: int,
+               vehicle: VehicleState | None) -> Detections:
+        """The pad candidates of one frame (the service runs this off the event loop)."""
+        h = (camera_height_above_pad_m(vehicle, self.camera, self.pad_down_m)
+             if vehicle is not None else None)
+        return self.detector.detect(image, t_s, frame_id, height_m=h)
+
+    def prediction(self, t_s: float) -> TargetPrediction | None:
+        """Eq. (20): the pad now and at t_s + t_f, from the primary track."""
+        now = self.bank.predict(t_s)
+        final = self.bank.predict(t_s + self.profile.planner.horizon_s)
+        if now is None or final is None:
+            return None
+        return TargetPrediction(now.pos_ned_m, now.vel_ned_mps, final.pos_ned_m,
+                                final.vel_ned_mps, now.heading_rad)
+
+    def step(self, inputs: PipelineInputs) -> PipelineOutput:
+        t = inputs.t_s
+        vehicle = inputs.vehicle
+        # the tracker: poses first, so each frame finds the pose at its capture time
+        if vehicle is not None:
+            self.bank.add_pose(vehicle)
+        bank_out: BankOutput | None = None
+        for dets in inputs.detections:
+            bank_out = self.bank.step(dets, t)
+        if not inputs.detections:
+            bank_out = self.bank.step(None, t)
+        est = self.bank.predict(t)
+
+        # the planner: only while the supervisor asked for it (approach)
+        pout: PlannerOutput | None = None
+        last = self._last
+        if last is not None and last.run_planner and vehicle is not None:
+            pred = self.prediction(t)
+            if pred is not None:
+                pout = self.planner.step(t, vehicle.pos_ned_m, vehicle.vel_ned_mps, pred)
+                self._plan_view = PlannerView(pout)
+        elif last is not None and last.state not in (State.APPROACH, State.FINAL) \
+                and self._plan_view is not None:
+            self.planner.reset()  # a new approach starts from scratch
+            self._plan_view = None
+
+        out = self.supervisor.step(
+            SupervisorInputs(vehicle=vehicle, target=est, plan=self._plan_view,
+                             contact=inputs.contact, link_ok=inputs.link_ok,
+                             camera_ok=inputs.camera_ok, commands=inputs.commands),
+            t,
+        )
+        self._last = out
+        return PipelineOutput(t, out, est, bank_out, pout)
+
