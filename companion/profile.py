@@ -235,7 +235,7 @@ class Constraints(Model):
     speed_weight: Pos = 100.0
     max_accel_mps2: Pos | None = None
     accel_weight: Pos = 100.0
-    max_descent_mps: Pos | None = None
+    max_descent_mps: Pos | None = 0.5
     descent_weight: Pos = 100.0
     descent_zone_m: Pos = 1.0
 
@@ -378,7 +378,7 @@ class Detector(Model):
     min_neighbors: int = Field(default=2, ge=0, le=100)
     max_candidates: int = Field(default=20, ge=1, le=200)
     roi_size_factor: Pos = Field(
-        default=2.0, description="half-side of the search region around a predicted pad, in pad sizes"
+        default=1.0, description="half-side of the search region around a predicted pad, in pad sizes"
     )
     roi_margin_px: NonNeg = 16.0
     max_upscale: float = Field(
