@@ -20,51 +20,11 @@ from numpy.typing import NDArray
 from companion.geometry import PinholeCamera
 from companion.messages import Detections, VehicleState
 from companion.mission.events import Command, State
-from companion.mission.supervisor import (
-    PlanArraysLike,
-    StartMode,
-    Supervisor,
-    SupervisorInputs,
-    SupervisorOutput,
-)
-from companion.planning.receding import (
-    PlannerOutput,
-    PlannerStatus,
-    RecedingHorizonPlanner,
-    TargetPrediction,
-)
+from companion.mission.supervisor import StartMode, Supervisor, SupervisorInputs, SupervisorOutput
+from companion.planning.receding import PlannerOutput, RecedingHorizonPlanner, TargetPrediction
 from companion.profile import Profile
 from companion.tracking.bank import BankOutput, EKFBank, TargetEstimate
 from companion.vision.detect import PadDetector, make_detector
-
-_FAILED = {PlannerStatus.SOLVE_FAILED, PlannerStatus.INVALID_INPUT, PlannerStatus.NO_PLAN}
-
-
-@dataclass(frozen=True)
-class PlannerView:
-    """The planner's output as the supervisor reads it (``ok`` is derived from the status)."""
-
-    out: PlannerOutput
-
-    @property
-    def t_s(self) -> float:
-        return self.out.t_s
-
-    @property
-    def ok(self) -> bool:
-        return self.out.status not in _FAILED
-
-    @property
-    def latched(self) -> bool:
-        return self.out.latched
-
-    @property
-    def plan_t0_s(self) -> float:
-        return self.out.plan_t0_s
-
-    @property
-    def plan(self) -> PlanArraysLike | None:
-        return self.out.plan
 
 
 @dataclass(frozen=True)
@@ -116,7 +76,7 @@ class LandingPipeline:
         self.planner = RecedingHorizonPlanner(profile.planner, profile.safety, profile.pad)
         self.supervisor = Supervisor(profile, start=start, ground_down_m=ground_down_m)
         self.pad_down_m = -profile.pad.platform_height_m
-        self._plan_view: PlannerView | None = None
+        self._plan: PlannerOutput | None = None
         self._last: SupervisorOutput | None = None
 
     @property
@@ -159,14 +119,14 @@ class LandingPipeline:
             pred = self.prediction(t)
             if pred is not None:
                 pout = self.planner.step(t, vehicle.pos_ned_m, vehicle.vel_ned_mps, pred)
-                self._plan_view = PlannerView(pout)
+                self._plan = pout
         elif last is not None and last.state not in (State.APPROACH, State.FINAL) \
-                and self._plan_view is not None:
+                and self._plan is not None:
             self.planner.reset()  # a new approach starts from scratch
-            self._plan_view = None
+            self._plan = None
 
         out = self.supervisor.step(
-            SupervisorInputs(vehicle=vehicle, target=est, plan=self._plan_view,
+            SupervisorInputs(vehicle=vehicle, target=est, plan=self._plan,
                              contact=inputs.contact, link_ok=inputs.link_ok,
                              camera_ok=inputs.camera_ok, commands=inputs.commands),
             t,

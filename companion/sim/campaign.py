@@ -121,9 +121,8 @@ def print_table(rows: Sequence[dict[str, object]]) -> None:
         cells = []
         for key, _ in cols:
             v = row[key]
-            if key == "landed_wilson95":
-                lo, hi = v  # type: ignore[misc]
-                cells.append(f"[{lo:.2f}, {hi:.2f}]")
+            if key == "landed_wilson95" and isinstance(v, list):
+                cells.append(f"[{v[0]:.2f}, {v[1]:.2f}]")
             else:
                 cells.append(_fmt(v, 2 if key == "landed_rate" else 3))
         table.add_row(*cells)

@@ -133,8 +133,8 @@ def run_scenario(
         record(po)
         if out.transitions:
             reason = out.transitions[-1].reason.value
-        if po.planner is not None and po.planner.solve is not None:
-            pout = po.planner
+        pout = po.planner
+        if pout is not None and pout.solve is not None:
             solve_times.append(pout.solve.solve_time_s)
             failures += pout.status is PlannerStatus.SOLVE_FAILED
             if pout.plan is not None and pout.status is not PlannerStatus.SOLVE_FAILED:
@@ -154,7 +154,7 @@ def run_scenario(
         if out.state in (State.APPROACH, State.FINAL):
             peak_accel = max(peak_accel, float(math.hypot(accel[0], accel[1])))
             if excess is not None:
-                excess.update(truth.pos_ned_m, platform.pos_ned_m, platform.yaw_rad)
+                excess.update(truth.pos_ned_m.tolist(), platform.pos_ned_m.tolist(), platform.yaw_rad)
         if est is not None:
             pos_err2.append(float(np.sum((est.pos_ned_m[:2] - platform.pos_ned_m[:2]) ** 2)))
             dpsi = math.remainder(est.heading_rad - platform.yaw_rad, 2 * math.pi)
@@ -223,7 +223,7 @@ class FrameSink:
 
         self.path = Path(path)
         self.path.parent.mkdir(parents=True, exist_ok=True)
-        self._writer = cv2.VideoWriter(str(self.path), cv2.VideoWriter_fourcc(*"mp4v"), fps,
+        self._writer = cv2.VideoWriter(str(self.path), cv2.VideoWriter.fourcc(*"mp4v"), fps,
                                        (width_px, height_px))
         if not self._writer.isOpened():
             raise OSError(f"{self.path}: cannot open a video writer")
