@@ -381,6 +381,13 @@ class Detector(Model):
         default=1.0, description="half-side of the search region around a predicted pad, in pad sizes"
     )
     roi_margin_px: NonNeg = 16.0
+    full_search_every_frames: int = Field(
+        default=10, ge=1, le=1000,
+        description="search the whole frame every this many frames even while a track is fresh",
+    )
+    roi_max_track_age_s: Pos = Field(
+        default=0.2, description="search around the predicted pad only while the track is fresher"
+    )
     max_upscale: float = Field(
         default=3.0, ge=1.0, le=8.0,
         description="enlarge the frame (or region) up to this much when the pad is below the window",

@@ -85,10 +85,34 @@ class LandingPipeline:
 
     def detect(self, image: NDArray[np.uint8], t_s: float, frame_id: int,
                vehicle: VehicleState | None) -> Detections:
-        """The pad candidates of one frame (the service runs this off the event loop)."""
-        h = (camera_height_above_pad_m(vehicle, self.camera, self.pad_down_m)
-             if vehicle is not None else None)
-        return self.detector.detect(image, t_s, frame_id, height_m=h)
+        """The pad candidates of one frame (the service runs this off the event loop).
+
+        The search is gated by the pad's expected size at the camera's height (eq. 1) and, while
+        a track is fresh, by the region around the pad's predicted pixel position; every
+        ``detector.full_search_every_frames`` frames, and whenever the track is stale, the whole frame is
+        searched, so clutter that captured the track cannot hide the pad.
+        """
+        if vehicle is None:
+            return self.detector.detect(image, t_s, frame_id)
+        h = camera_height_above_pad_m(vehicle, self.camera, self.pad_down_m)
+        predicted = None
+        if h is not None and frame_id % self.profile.detector.full_search_every_frames != 0:
+            predicted = self.predicted_pixel(t_s, vehicle)
+        return self.detector.detect(image, t_s, frame_id, height_m=h, predicted_px=predicted)
+
+    def predicted_pixel(self, t_s: float, vehicle: VehicleState) -> tuple[float, float] | None:
+        """Where the primary track expects the pad in a frame taken at ``t_s`` (None: unknown,
+        stale or out of view)."""
+        est = self.bank.predict(t_s)
+        if est is None or est.since_update_s > self.profile.detector.roi_max_track_age_s:
+            return None
+        p_cam = self.camera.world_to_cam(est.pos_ned_m, vehicle.pos_ned_m, vehicle.R_world_body)
+        if p_cam[2] <= 0.05:
+            return None
+        uv = self.camera.project(p_cam)
+        if not self.camera.in_image(uv):
+            return None
+        return float(uv[0]), float(uv[1])
 
     def prediction(self, t_s: float) -> TargetPrediction | None:
         """Eq. (20): the pad now and at t_s + t_f, from the primary track."""
