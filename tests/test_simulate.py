@@ -79,3 +79,14 @@ def test_campaign_records_runs_that_raise_as_error_rows(tmp_path: Path) -> None:
     assert "missing.yaml" in err["error"]
     assert data["summary"][-1]["errors"] == 1
     assert len((out / "campaign.csv").read_text().splitlines()) == 3
+
+
+def test_same_seed_same_flight_bit_for_bit() -> None:
+    sc = load_scenario("paper_unconstrained").model_copy(update={"duration_s": 3.0})
+    prof = load_scenario_profile(sc, "paper_unconstrained")
+    a, b = run_scenario(sc, prof), run_scenario(sc, prof)
+    for key, arr in a.log.arrays().items():
+        assert arr.tobytes() == b.log.arrays()[key].tobytes(), key
+    assert a.log.transitions == b.log.transitions
+    c = run_scenario(sc, prof, seed=sc.seed + 1)
+    assert c.log.arrays()["vehicle_est_ned_m"].tobytes() != a.log.arrays()["vehicle_est_ned_m"].tobytes()
