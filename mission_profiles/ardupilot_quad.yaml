@@ -38,8 +38,8 @@ control:
   chase_kp: [1.2, 1.2, 1.5]
   chase_kd: [1.8, 1.8, 2.0]
   chase_ki: [0.1, 0.1, 0.2]
-  attitude_kp: [700.0, 700.0, 300.0]
-  attitude_kd: [90.0, 90.0, 60.0]
+  attitude_kp: [1000.0, 1000.0, 600.0]
+  attitude_kd: [100.0, 100.0, 270.0]
   chase_offset_m: [-3.0, 0.0, -4.0]
 safety:
   max_tilt_deg: 35.0

@@ -53,7 +53,7 @@ control:
   chase_kd: [2.0, 2.0, 2.5]
   chase_ki: [0.1, 0.1, 0.2]
   attitude_kp: [1200.0, 1200.0, 600.0]
-  attitude_kd: [100.0, 100.0, 80.0]
+  attitude_kd: [100.0, 100.0, 200.0]
   chase_offset_m: [-1.0, 0.0, -1.5]
 safety:
   max_tilt_deg: 30.0
