@@ -30,6 +30,7 @@ from companion.mission.supervisor import StartMode
 from companion.planning.receding import PlannerStatus
 from companion.profile import Profile, load_named_profile
 from companion.record.log import NAN3, FlightLog, PlanRecord
+from companion.record.recorder import FlightRecorder
 from companion.sim.contact import ContactOutcome
 from companion.sim.render import RenderOptions
 from companion.sim.result import (
@@ -85,15 +86,29 @@ def run_scenario(
     seed: int | None = None,
     frame_sink: FrameSink | None = None,
     sensors: SensorConfig = DEFAULT_SENSORS,
+    recorder: FlightRecorder | None = None,
 ) -> RunOutput:
-    """Fly one scenario in the lockstep world; deterministic for (scenario, profile, seed)."""
+    """Fly one scenario in the lockstep world; deterministic for (scenario, profile, seed).
+
+    ``recorder`` (opened by the caller with the scenario's profile, ``scenario.apply_to``)
+    records every pipeline step, the frames and the truth."""
     seed = scenario.seed if seed is None else seed
     wall0 = time.perf_counter()
     profile = scenario.apply_to(profile)
     world = World(profile, world_config(scenario, profile, sensors), seed, render=True,
                   render_options=RenderOptions(distractors=scenario.clutter.distractors))
     camera = world.camera
-    pipeline = LandingPipeline(profile, start=StartMode(scenario.vehicle.start))
+    start = StartMode(scenario.vehicle.start)
+    pipeline = LandingPipeline(profile, start=start)
+    if recorder is not None and (recorder.profile != profile or recorder.start is not start):
+        raise ValueError("the recorder was opened with another profile or start mode than the "
+                         "run's (open it with scenario.apply_to(profile))")
+
+    def step(inputs: PipelineInputs) -> PipelineOutput:
+        o = pipeline.step(inputs)
+        if recorder is not None:
+            recorder.period(inputs, o)
+        return o
     script = ScriptPlayer(scenario.script)
     band = profile.planner.constraints.side_band_m
     excess = SideBandExcess(band) if band is not None else None
@@ -126,7 +141,7 @@ def run_scenario(
         n_frames += len(live)
         n_dets += sum(len(d.candidates) for d in dets)
         # 2. the cores
-        po = pipeline.step(PipelineInputs(
+        po = step(PipelineInputs(
             t_s=t, vehicle=state, detections=dets, commands=script.step(t, pipeline.state),
             contact=world.resting and world.touchdown is not None))
         out, est = po.supervisor, po.estimate
@@ -172,6 +187,10 @@ def run_scenario(
         if frame_sink is not None:
             for frame, d in zip(live, dets, strict=True):
                 frame_sink.add(frame, d, est, camera, state)
+        if recorder is not None:
+            for frame, d in zip(live, dets, strict=True):
+                recorder.frame(frame.image, frame.t_s, d, est, state)
+            recorder.truth(t, truth, platform)
         state, frames = ws.state, ws.frames
 
         if ws.touchdown is not None and touchdown is None:
@@ -186,7 +205,7 @@ def run_scenario(
             outcome = Outcome.LANDED if td.outcome is ContactOutcome.LANDED else Outcome.CRASHED
             reason = td.reason
             # let the supervisor see the contact and cut the motors, then stop
-            record(pipeline.step(PipelineInputs(t_s=t, vehicle=ws.state, contact=True)))
+            record(step(PipelineInputs(t_s=t, vehicle=ws.state, contact=True)))
             break
         if out.state is State.ABORT_HOLD:
             outcome = Outcome.ABORTED
@@ -262,8 +281,11 @@ class FrameSink:
 
 def simulate_command(args: argparse.Namespace) -> int:
     """``companion simulate``: one run, writing result.json, summary.png and (--video) the video."""
+    import cv2
+
     from companion.record.plot import summary_figure
 
+    cv2.setNumThreads(1)  # the image-in-the-loop run on one core
     scenario_path = args.scenario or "paper_unconstrained"
     scenario = load_scenario(scenario_path)
     if args.duration_s is not None:
@@ -274,9 +296,13 @@ def simulate_command(args: argparse.Namespace) -> int:
     out_dir.mkdir(parents=True, exist_ok=True)
     sink = (FrameSink(out_dir / "onboard.mp4", profile.camera.width_px, profile.camera.height_px,
                       profile.camera.rate_hz) if args.video else None)
+    recorder = FlightRecorder(out_dir / "flight.mcap", scenario.apply_to(profile),
+                              start=StartMode(scenario.vehicle.start), scenario=scenario.name,
+                              seed=scenario.seed if args.seed is None else args.seed)
     try:
-        run = run_scenario(scenario, profile, seed=args.seed, frame_sink=sink)
+        run = run_scenario(scenario, profile, seed=args.seed, frame_sink=sink, recorder=recorder)
     finally:
+        recorder.close()
         if sink is not None:
             sink.close()
     run.result.write(out_dir / "result.json")
@@ -287,6 +313,6 @@ def simulate_command(args: argparse.Namespace) -> int:
     print(f"{r.scenario} seed {r.seed}: {r.outcome.value if r.outcome else 'error'} ({r.reason}); "
           f"{td}; sim {r.sim_time_s:.1f} s in {r.wall_time_s:.1f} s wall "
           f"({r.sim_time_s / max(r.wall_time_s, 1e-9):.1f}x real time)")
-    print(f"wrote {out_dir / 'result.json'}, {out_dir / 'summary.png'}"
+    print(f"wrote {out_dir / 'result.json'}, {out_dir / 'summary.png'}, {out_dir / 'flight.mcap'}"
           + (f", {out_dir / 'onboard.mp4'}" if sink else ""))
     return 0 if r.outcome is Outcome.LANDED else 1

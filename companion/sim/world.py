@@ -144,6 +144,7 @@ class FrameRenderer(Protocol):
         vel_ned_mps: FloatArray | None = ...,
         omega_body_radps: FloatArray | None = ...,
         t_s: float = ...,
+        platform_vel_ned_mps: FloatArray | None = ...,
     ) -> NDArray[np.uint8]: ...
 
 
@@ -237,7 +238,8 @@ class World:
 
             options = render_options if render_options is not None else RenderOptions()
             renderer = Renderer(
-                self.camera, profile.pad, options, component_rng(seed, STREAM_RENDERER)
+                self.camera, profile.pad, options, component_rng(seed, STREAM_RENDERER),
+                clutter_centre_ne_m=config.platform.start_ned_m,
             )
         self.renderer = renderer
         self._k = 0
@@ -457,5 +459,6 @@ class World:
             image = self.renderer.render(
                 np.array(cap.pos), quat_to_rot(np.array(cap.q)), plat.pos_ned_m, plat.yaw_rad,
                 vel_ned_mps=np.array(cap.vel), omega_body_radps=np.array(cap.omega), t_s=t,
+                platform_vel_ned_mps=plat.vel_ned_mps,
             )
             self._pending.append(CameraFrame(t_s=t, frame_id=cap.frame_id, image=image))

@@ -1,0 +1,801 @@
+"""The onboard camera of the simulated world: a fast plane-homography renderer.
+
+The world is the ground plane z = 0 (NED) and the platform: a box whose top is a rectangle
+``platform_length_m`` along its heading × ``platform_width_m`` across, at the height given by
+``platform_pos_ned`` (the pad centre on the top), with the pad artwork centred on it.
+
+Pad orientation (the detector's and tracker's heading depend on it): at ``platform_yaw_rad`` ψ
+the platform's heading is (cos ψ, sin ψ, 0) in NED (north at ψ = 0, east at ψ = π/2). The
+artwork's top edge (image row 0) points along the heading and its columns increase towards
+the platform's right (starboard, (−sin ψ, cos ψ, 0)). A camera looking straight down whose image
+top points along the heading therefore sees the artwork upright and unmirrored, exactly as
+``pad_artwork`` returns it.
+
+Method (docs/renderer.md): for a plane z = z0, plane coordinates (north, east) map to pixels by
+the homography H = K [r1 r2 t] with r1, r2 the first two columns of R_cam_world and
+t = R_cam_world ((0, 0, z0) − c), c the camera centre. The ground is warped from a mip-mapped
+canvas at a reduced resolution and upsampled; the platform top is warped at full resolution,
+only inside its bounding box, from the mip level matching the pixel footprint, and composited
+by OpenCV's transparent border (within ~0.27 m of the pad, where its finest texels span two
+pixels or more, it is drawn at the ground's resolution instead). Pixel centres are at integer coordinates throughout (OpenCV's
+convention, c_x = (W − 1)/2 for a centred principal point), so the rendered pad agrees with
+``PinholeCamera.project``.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Literal
+
+import cv2
+import numpy as np
+from numpy.typing import NDArray
+from pydantic import Field, model_validator
+
+from companion.geometry import PinholeCamera, euler_to_rot
+from companion.profile import Model, NonNeg, Pad, Pos
+from companion.sim import textures
+from companion.sim.textures import DistractorKind, TextureName
+from companion.vision.pad import pad_artwork
+
+Gray = NDArray[np.uint8]
+FloatArray = NDArray[np.float64]
+
+NEAR_M = 0.01  # nearest depth drawn
+HORIZON_DOWN = 0.02  # rays pointing less than this far down (per unit depth) show the sky
+# corners of the platform top in units of half its length (forward) and half its width (right)
+_ALONG = np.array([1.0, 1.0, -1.0, -1.0])
+_ACROSS = np.array([-1.0, 1.0, 1.0, -1.0])
+
+
+class RenderOptions(Model):
+    """What the simulated camera sees and how it degrades the picture."""
+
+    ground_texture: TextureName = "grass"
+    ground_m_per_px: Pos = Field(default=0.005, le=1.0, description="ground texture pixel size")
+    ground_gray: int = Field(default=110, ge=0, le=255, description="mean gray of the ground")
+    ground_downscale: Literal[1, 2, 4] = Field(
+        default=2, description="the ground is warped at 1/n resolution and upsampled"
+    )
+    sky_gray: int = Field(default=200, ge=0, le=255)
+
+    platform_texture: TextureName = "flat"
+    platform_gray: int = Field(default=70, ge=0, le=255, description="mean gray of the top")
+    platform_side_gray: int = Field(default=50, ge=0, le=255)
+    pad_resolution_px: int = Field(default=512, ge=64, le=4096, description="power of two")
+
+    distractors: int = Field(default=0, ge=0, le=2000, description="marks on the ground")
+    distractor_kinds: tuple[DistractorKind, ...] = ("ring", "disc", "letter", "square")
+    distractor_radius_m: Pos = Field(default=6.0, description="around the clutter centre")
+    distractor_size_m: tuple[Pos, Pos] = (0.15, 0.6)
+    platform_distractors: int = Field(
+        default=0, ge=0, le=50, description="marks on the platform top, outside the pad"
+    )
+
+    light_gain: Pos = Field(default=1.0, le=4.0)
+    light_offset_dn: float = Field(default=0.0, ge=-255.0, le=255.0)
+    light_gain_amplitude: NonNeg = Field(default=0.05, le=0.9, description="slow gain drift")
+    light_offset_amplitude_dn: NonNeg = Field(default=3.0, le=128.0)
+    light_period_s: Pos = 30.0
+    gradient_strength: NonNeg = Field(
+        default=0.0, le=1.0, description="soft shadow: darkening across the image, 0 = none"
+    )
+
+    noise_std_dn: NonNeg = Field(default=2.0, le=50.0)
+    noise_frames: int = Field(default=4, ge=1, le=64)
+    exposure_s: NonNeg = Field(default=0.004, le=0.1)
+    motion_blur: bool = True
+    blur_threshold_px: NonNeg = 0.5
+    max_blur_px: Pos = Field(default=12.0, le=64.0)
+    jpeg_quality: int | None = Field(default=None, ge=1, le=100)
+
+    @model_validator(mode="after")
+    def _consistent(self) -> RenderOptions:
+        n = self.pad_resolution_px
+        if n & (n - 1):
+            raise ValueError(f"pad_resolution_px = {n} must be a power of two")
+        lo, hi = self.distractor_size_m
+        if lo > hi:
+            raise ValueError("distractor_size_m must be (smallest, largest)")
+        if self.distractors and not self.distractor_kinds:
+            raise ValueError("distractors need at least one of distractor_kinds")
+        return self
+
+
+@dataclass(frozen=True)
+class MotionBlur:
+    """The blur of one frame: image motion over the exposure, in pixels."""
+
+    du_px: float
+    dv_px: float
+
+    @property
+    def length_px(self) -> float:
+        return math.hypot(self.du_px, self.dv_px)
+
+    def scaled(self, factor: float) -> MotionBlur:
+        return MotionBlur(self.du_px * factor, self.dv_px * factor)
+
+
+def _vec3(name: str, v: object) -> FloatArray:
+    a = np.asarray(v, dtype=np.float64)
+    if a.shape != (3,) or not np.all(np.isfinite(a)):
+        raise ValueError(f"{name} must be 3 finite numbers, got {v!r}")
+    return a
+
+
+def _clip_polygon(poly: FloatArray, normal: FloatArray, offset: float) -> FloatArray:
+    """Sutherland–Hodgman: the part of a convex polygon (N×D) where normal·p + offset ≥ 0."""
+    out: list[FloatArray] = []
+    n = len(poly)
+    d = poly @ normal + offset
+    for i in range(n):
+        j = (i + 1) % n
+        if d[i] >= 0.0:
+            out.append(poly[i])
+        if (d[i] >= 0.0) != (d[j] >= 0.0):
+            s = d[i] / (d[i] - d[j])
+            out.append(poly[i] + s * (poly[j] - poly[i]))
+    return np.array(out).reshape(-1, poly.shape[1])
+
+
+def _inv3(M: FloatArray) -> FloatArray:
+    """Inverse of a 3×3 homography (cv2.invert is several times quicker than numpy here)."""
+    ok, inv = cv2.invert(M)
+    if not ok:
+        raise ValueError("singular homography: the plane is seen edge-on")
+    return np.asarray(inv)
+
+
+def _lit(gray: int, lut: Gray | None) -> int:
+    return gray if lut is None else int(lut[gray])
+
+
+def _translation(dx: float, dy: float) -> FloatArray:
+    return np.array([[1.0, 0.0, dx], [0.0, 1.0, dy], [0.0, 0.0, 1.0]])
+
+
+class Renderer:
+    """Renders the downward camera's grayscale frame for a vehicle and platform pose.
+
+    All randomness (textures, distractor placement, lighting phases, sensor noise) comes from
+    ``rng``; the same seed and the same sequence of calls give the same frames.
+    """
+
+    def __init__(
+        self,
+        camera: PinholeCamera,
+        pad: Pad,
+        options: RenderOptions,
+        rng: np.random.Generator,
+        *,
+        clutter_centre_ne_m: tuple[float, float] = (0.0, 0.0),
+        artwork: Gray | None = None,
+    ) -> None:
+        self.camera = camera
+        self.pad = pad
+        self.options = o = options
+        self._rng = rng
+        W, H = camera.width_px, camera.height_px
+
+        # render canvas: the undistorted pinhole image (larger than the frame when distorted)
+        self._K = camera.K
+        self._canvas_wh = (W, H)
+        self._distort_maps: tuple[NDArray[Any], NDArray[Any]] | None = None
+        if camera.has_distortion:
+            self._setup_distortion()
+
+        # ground
+        ground_tex = textures.base_texture(o.ground_texture, o.ground_gray, rng)
+        cn, ce = clutter_centre_ne_m
+        marks = []
+        for _ in range(o.distractors):
+            r = o.distractor_radius_m * math.sqrt(rng.random())
+            a = rng.uniform(0.0, 2.0 * math.pi)
+            marks.append((cn + r * math.cos(a), ce + r * math.sin(a),
+                          float(rng.uniform(*o.distractor_size_m))))
+        self._ground = textures.ground_textures(
+            ground_tex, o.ground_m_per_px, (cn, ce), o.distractor_radius_m + o.distractor_size_m[1],
+            marks, o.distractor_kinds, rng,
+        )
+
+        # platform top with the pad
+        art = pad_artwork(pad, o.pad_resolution_px) if artwork is None else np.asarray(artwork)
+        if art.dtype != np.uint8 or art.ndim != 2 or art.shape[0] != art.shape[1]:
+            raise ValueError("artwork must be a square uint8 grayscale image")
+        top_tex = textures.base_texture(o.platform_texture, o.platform_gray, rng)
+        self._platform = textures.platform_levels(
+            art, pad.size_m, pad.platform_length_m, pad.platform_width_m, top_tex,
+            self._platform_marks(rng), o.distractor_kinds, rng,
+        )
+
+        Wc, Hc = self._canvas_wh
+        self._K_inv = np.linalg.inv(self._K)
+        self._corners = np.array([[-0.5, -0.5], [Wc - 0.5, -0.5], [Wc - 0.5, Hc - 0.5],
+                                  [-0.5, Hc - 0.5]])
+        self._small_corners = {}
+        self._small_centre = {}
+        for d in (1, 2, 4):
+            ws, hs = -(-Wc // d) - 1.0, -(-Hc // d) - 1.0
+            self._small_corners[d] = np.array([[0.0, 0.0, 1.0], [ws, 0.0, 1.0], [ws, hs, 1.0],
+                                               [0.0, hs, 1.0]])
+            self._small_centre[d] = np.array([ws / 2.0, hs / 2.0, 1.0])
+        self._levels = np.arange(256, dtype=np.float64)
+        self._lit_cache: dict[int, tuple[bytes, Gray]] = {}
+
+        # sensor: lighting phases, gradient, noise frames (positive and negative parts)
+        self._light_phase = rng.uniform(0.0, 2.0 * math.pi, 2)
+        self._gradient: Gray | None = None
+        if o.gradient_strength > 0.0:
+            ang = rng.uniform(0.0, 2.0 * math.pi)
+            yy, xx = np.mgrid[0:H, 0:W].astype(np.float64)
+            ramp = (xx - (W - 1) / 2) * math.cos(ang) + (yy - (H - 1) / 2) * math.sin(ang)
+            ramp = (ramp - ramp.min()) / max(1e-9, float(np.ptp(ramp)))
+            self._gradient = np.rint(255.0 * (1.0 - o.gradient_strength * ramp)).astype(np.uint8)
+        self._noise_margin = 32
+        self._noise: list[tuple[Gray, Gray]] = []
+        if o.noise_std_dn > 0.0:
+            m = self._noise_margin
+            for _ in range(o.noise_frames):
+                n = np.rint(rng.normal(0.0, o.noise_std_dn, (H + m, W + m)))
+                n = np.clip(n, -255, 255)
+                self._noise.append((np.maximum(n, 0).astype(np.uint8),
+                                    np.maximum(-n, 0).astype(np.uint8)))
+
+    # -- construction helpers --
+
+    def _setup_distortion(self) -> None:
+        """Map each distorted frame pixel to the undistorted canvas it samples from."""
+        cam = self.camera
+        W, H = cam.width_px, cam.height_px
+        vv, uu = np.mgrid[0:H, 0:W].astype(np.float64)
+        pts = np.stack([uu, vv], axis=-1).reshape(-1, 1, 2)
+        criteria = (cv2.TERM_CRITERIA_COUNT | cv2.TERM_CRITERIA_EPS, 100, 1e-12)
+        und = cv2.undistortPointsIter(pts, cam.K, np.asarray(cam.dist), np.eye(3), cam.K, criteria)
+        und = und.reshape(H, W, 2)
+        lo = np.floor(np.nanmin(und.reshape(-1, 2), axis=0)) - 2.0
+        hi = np.ceil(np.nanmax(und.reshape(-1, 2), axis=0)) + 2.0
+        lo = np.maximum(lo, [-W, -H])  # a guard against wild distortion models
+        hi = np.minimum(hi, [2 * W, 2 * H])
+        ox, oy = float(lo[0]), float(lo[1])
+        self._canvas_wh = (int(hi[0] - lo[0]) + 1, int(hi[1] - lo[1]) + 1)
+        self._K = cam.K.copy()
+        self._K[0, 2] -= ox
+        self._K[1, 2] -= oy
+        mx = (und[..., 0] - ox).astype(np.float32)
+        my = (und[..., 1] - oy).astype(np.float32)
+        m1, m2 = cv2.convertMaps(mx, my, cv2.CV_16SC2)
+        self._distort_maps = (np.asarray(m1), np.asarray(m2))
+
+    def _platform_marks(self, rng: np.random.Generator) -> list[tuple[float, float, float]]:
+        """Marks on the platform top that fit outside the pad's square; skipped if none fit."""
+        o, p = self.options, self.pad
+        half_l, half_w, half_pad = p.platform_length_m / 2, p.platform_width_m / 2, p.size_m / 2
+        marks: list[tuple[float, float, float]] = []
+        for _ in range(o.platform_distractors):
+            for _try in range(20):
+                size = float(rng.uniform(*o.distractor_size_m))
+                room_l, room_w = half_l - size / 2, half_w - size / 2
+                if room_l <= 0.0 or room_w <= 0.0:
+                    continue  # larger than the top
+                f = float(rng.uniform(-room_l, room_l))
+                r = float(rng.uniform(-room_w, room_w))
+                if max(abs(f), abs(r)) - size / 2 > half_pad:  # clear of the pad's square
+                    marks.append((f, r, size))
+                    break
+        return marks
+
+    # -- per frame --
+
+    def render(
+        self,
+        vehicle_pos_ned: FloatArray,
+        R_world_body: FloatArray,
+        platform_pos_ned: FloatArray,
+        platform_yaw_rad: float,
+        *,
+        vel_ned_mps: FloatArray | None = None,
+        omega_body_radps: FloatArray | None = None,
+        t_s: float = 0.0,
+        platform_vel_ned_mps: FloatArray | None = None,
+    ) -> Gray:
+        """The camera frame (height_px, width_px) uint8 at time t_s (mid-exposure).
+
+        ``vel_ned_mps`` and ``omega_body_radps`` (the vehicle's) blur the frame over the
+        exposure; the platform is blurred by the motion relative to it, using
+        ``platform_vel_ned_mps`` (None: the platform stands still).
+        """
+        pos = _vec3("vehicle_pos_ned", vehicle_pos_ned)
+        R_wb = np.asarray(R_world_body, dtype=np.float64)
+        if R_wb.shape != (3, 3) or not np.all(np.isfinite(R_wb)):
+            raise ValueError("R_world_body must be a finite 3x3 rotation matrix")
+        plat = _vec3("platform_pos_ned", platform_pos_ned)
+        if not math.isfinite(platform_yaw_rad) or not math.isfinite(t_s):
+            raise ValueError("platform_yaw_rad and t_s must be finite")
+        cam = self.camera
+        c = cam.cam_position_world(pos, R_wb)
+        R_cw = cam.R_world_cam(R_wb).T
+        lut = self._lut(t_s)
+        o = self.options
+        yaw = float(platform_yaw_rad)
+        d: int = o.ground_downscale
+        Wc, Hc = self._canvas_wh
+        w_s, h_s = -(-Wc // d), -(-Hc // d)
+        # Close to the pad its finest texels span ≥ d pixels: the platform then loses nothing
+        # drawn at 1/d resolution with the ground, and when its top fills the view, the ground
+        # is not drawn at all.
+        footprint = self._pad_footprint(c, R_cw, plat)
+        platform_small = d > 1 and self._platform[0].texel_m >= d * footprint
+        plat_scale = d if platform_small else 1  # the resolution divisor the platform is drawn at
+
+        # motion blur kernels (in the pixels each layer is drawn at)
+        k_ground = k_plat = None
+        if o.motion_blur and (vel_ned_mps is not None or omega_body_radps is not None):
+            vel = np.zeros(3) if vel_ned_mps is None else _vec3("vel_ned_mps", vel_ned_mps)
+            omega = (None if omega_body_radps is None
+                     else _vec3("omega_body_radps", omega_body_radps))
+            b = self.motion_blur(c, R_cw, vel, omega, 0.0)
+            if b.length_px > o.blur_threshold_px:
+                k_ground = blur_kernel(b.scaled(1.0 / d), o.max_blur_px / d)
+            if platform_vel_ned_mps is not None:  # the platform blurs by the relative motion
+                vel = vel - _vec3("platform_vel_ned_mps", platform_vel_ned_mps)
+            b = self.motion_blur(c, R_cw, vel, omega, float(plat[2]))
+            if b.length_px > o.blur_threshold_px:
+                k_plat = blur_kernel(b.scaled(1.0 / plat_scale), o.max_blur_px / plat_scale)
+
+        small: NDArray[Any]
+        if platform_small and self._top_covers_view(c, R_cw, plat, yaw, footprint):
+            small = np.full((h_s, w_s), _lit(o.platform_gray, lut), dtype=np.uint8)
+        else:
+            small = self._render_ground(c, R_cw, lut, k_ground)
+        if platform_small:
+            S = np.diag([1.0 / d, 1.0 / d, 1.0])
+            self._render_platform(small, S @ self._K, (w_s, h_s), c, R_cw, plat, yaw,
+                                  footprint, lut, k_plat)
+        img: NDArray[Any] = small
+        up = d
+        while up > 1:  # Gaussian 2x upsampling, cheaper than cv2.resize here
+            up //= 2
+            img = cv2.pyrUp(img, dstsize=(-(-Wc // up), -(-Hc // up)))
+        frame = np.asarray(img, dtype=np.uint8)
+        self._fill_sky(frame, R_cw, lut)
+        if not platform_small:
+            self._render_platform(frame, self._K, (Wc, Hc), c, R_cw, plat, yaw, footprint, lut,
+                                  k_plat)
+        if self._distort_maps is not None:
+            frame = np.asarray(cv2.remap(frame, *self._distort_maps, cv2.INTER_LINEAR,
+                                         borderMode=cv2.BORDER_CONSTANT,
+                                         borderValue=_lit(o.sky_gray, lut)), dtype=np.uint8)
+        return self._sensor(frame)
+
+    @staticmethod
+    def _plane_homography(K: FloatArray, c: FloatArray, R_cw: FloatArray, z_m: float
+                          ) -> FloatArray:
+        """Plane (north, east) at z = z_m → pixels: H = K [r1 r2 t].
+
+        This is the pinhole projection of eq. (4) (in OpenCV's camera frame, READING.md) of the
+        points (north, east, z_m): p_cam = R_cam_world (p − c) = north·r1 + east·r2 + t."""
+        Rt = R_cw.copy()
+        Rt[:, 2] = R_cw @ (np.array([0.0, 0.0, z_m]) - c)  # [r1 r2 t]
+        return np.asarray(K @ Rt)
+
+    def _pad_footprint(self, c: FloatArray, R_cw: FloatArray, plat: FloatArray) -> float:
+        """Size on the top of one full-resolution pixel at the pad: dist / (f·sqrt(cos i))."""
+        pc = R_cw @ (plat - c)
+        dist = max(NEAR_M, float(np.linalg.norm(pc)))
+        cos_inc = max(0.05, abs(float(pc @ R_cw[:, 2])) / dist)
+        return dist / (float(self._K[0, 0]) * math.sqrt(cos_inc))
+
+    def _top_corners(self, plat: FloatArray, yaw: float) -> FloatArray:
+        p = self.pad
+        cy_, sy_ = math.cos(yaw), math.sin(yaw)
+        fwd, right = np.array([cy_, sy_, 0.0]), np.array([-sy_, cy_, 0.0])
+        return np.asarray(plat + np.outer(_ALONG, (p.platform_length_m / 2) * fwd)
+                          + np.outer(_ACROSS, (p.platform_width_m / 2) * right))
+
+    def _top_covers_view(self, c: FloatArray, R_cw: FloatArray, plat: FloatArray, yaw: float,
+                         footprint: float) -> bool:
+        """Whether the platform top hides the whole frame (then the ground is not drawn)."""
+        p = self.pad
+        Wc, Hc = self._canvas_wh
+        if min(p.platform_length_m, p.platform_width_m) / footprint < min(Wc, Hc):
+            return False  # too small to cover the frame
+        if c[2] >= float(plat[2]) - NEAR_M:
+            return False
+        top_cam = (self._top_corners(plat, yaw) - c) @ R_cw.T
+        if np.any(top_cam[:, 2] < NEAR_M):
+            return False
+        q = (top_cam[:, :2] / top_cam[:, 2:3]) @ self._K[:2, :2].T + self._K[:2, 2]
+        # every frame corner (2 px outside) on the inner side of every edge of the convex top
+        corners = self._corners * 1.0 + np.sign(self._corners - self._corners.mean(axis=0)) * 2
+        edges = np.roll(q, -1, axis=0) - q
+        rel = corners[:, None, :] - q[None, :, :]
+        cross = edges[None, :, 0] * rel[..., 1] - edges[None, :, 1] * rel[..., 0]
+        return bool(np.all(cross > 0.0) or np.all(cross < 0.0))
+
+    def _render_ground(self, c: FloatArray, R_cw: FloatArray, lut: Gray | None,
+                       blur: NDArray[np.float32] | None) -> Gray:
+        """The ground at 1/ground_downscale resolution (upsampled by the caller)."""
+        o = self.options
+        Wc, Hc = self._canvas_wh
+        height_m = -float(c[2])
+        d: int = o.ground_downscale
+        w_s, h_s = -(-Wc // d), -(-Hc // d)
+        if height_m <= NEAR_M:
+            return np.full((h_s, w_s), _lit(o.ground_gray, lut), dtype=np.uint8)
+        # footprint of a (downscaled) pixel on the ground along the optical axis
+        axis_down = max(0.05, float(R_cw[2, 2]))  # world z of the optical axis
+        footprint = d * height_m / (float(self._K[0, 0]) * axis_down**1.5)
+        g = self._ground
+        level = g.level_for(footprint)
+        # cv2.pyrUp puts its output pixel 2i on input pixel i: full-resolution u ↔ u/d
+        S = np.diag([1.0 / d, 1.0 / d, 1.0])
+        Minv = _inv3(S @ self._plane_homography(self._K, c, R_cw, 0.0) @ g.A(level))
+        flags = cv2.INTER_LINEAR | cv2.WARP_INVERSE_MAP
+        img: NDArray[Any]
+        inside = outside = False
+        if g.clutter is not None:
+            # where the frame's corners fall on the clutter canvas (meaningless past the horizon)
+            corners = self._small_corners[d] @ Minv.T
+            n = g.clutter[level].shape[0]
+            if np.all(corners[:, 2] > 0.0):
+                cr = corners[:, :2] / corners[:, 2:3]
+                inside = bool(np.all((cr >= 1.0) & (cr <= n - 2.0)))
+                outside = bool(np.any(cr.max(axis=0) < -1.0) or np.any(cr.min(axis=0) > n))
+        if g.clutter is not None and inside:
+            img = cv2.warpPerspective(g.clutter[level], Minv, (w_s, h_s), flags=flags,
+                                      borderMode=cv2.BORDER_WRAP)
+        else:
+            # shift by whole periods so the frame centre samples the middle of the bare tile
+            # (the same texture; warps whose taps fall inside the image take OpenCV's fast path)
+            q = Minv @ self._small_centre[d]
+            period = g.periods_px[level]
+            if q[2] > 0.0:
+                half = g.bare[level].shape[0] / 2.0
+                kx = round((half - q[0] / q[2]) / period) * period
+                ky = round((half - q[1] / q[2]) / period) * period
+                Mbare = _translation(kx, ky) @ Minv
+            else:
+                Mbare = Minv
+            img = cv2.warpPerspective(g.bare[level], Mbare, (w_s, h_s), flags=flags,
+                                      borderMode=cv2.BORDER_WRAP)
+            if g.clutter is not None and not outside:  # the canvas over the bare ground
+                self._overlay_clutter(img, g.clutter[level], Minv)
+        if blur is not None:  # motion blur, on the small image too
+            img = cv2.filter2D(img, -1, blur, borderType=cv2.BORDER_REFLECT)
+        if lut is not None:  # lighting, on the small image (it commutes with upsampling)
+            img = cv2.LUT(img, lut)
+        return np.asarray(img, dtype=np.uint8)
+
+    @staticmethod
+    def _overlay_clutter(img: NDArray[Any], canvas: Gray, Minv: FloatArray) -> None:
+        """Warp the clutter canvas over the bare ground, only inside the canvas' image."""
+        h_s, w_s = img.shape
+        n = canvas.shape[0]
+        x0, y0, x1, y1 = 0, 0, w_s, h_s
+        corners = np.array([[-0.5, -0.5, 1.0], [n - 0.5, -0.5, 1.0], [n - 0.5, n - 0.5, 1.0],
+                            [-0.5, n - 0.5, 1.0]]) @ _inv3(Minv).T
+        if np.all(corners[:, 2] > 0.0):  # the whole canvas in front of the camera
+            px = corners[:, :2] / corners[:, 2:3]
+            lo, hi = px.min(axis=0), px.max(axis=0)
+            x0, y0 = max(0, math.floor(lo[0]) - 1), max(0, math.floor(lo[1]) - 1)
+            x1, y1 = min(w_s, math.ceil(hi[0]) + 2), min(h_s, math.ceil(hi[1]) + 2)
+            if x0 >= x1 or y0 >= y1:
+                return
+        roi = img[y0:y1, x0:x1]
+        out = roi if roi.flags.c_contiguous else roi.copy()
+        cv2.warpPerspective(canvas, Minv @ _translation(x0, y0), (x1 - x0, y1 - y0), dst=out,
+                            flags=cv2.INTER_LINEAR | cv2.WARP_INVERSE_MAP,
+                            borderMode=cv2.BORDER_TRANSPARENT)
+        if out is not roi:
+            img[y0:y1, x0:x1] = out
+
+    def _fill_sky(self, img: Gray, R_cw: FloatArray, lut: Gray | None) -> None:
+        """Paint where rays do not reach the ground (above the horizon) with the sky gray."""
+        # world-down component of the ray through pixel (u, v): a·u + b·v + e
+        row = R_cw[:, 2] @ self._K_inv
+        down = self._corners @ row[:2] + row[2]
+        if np.all(down > HORIZON_DOWN):
+            return
+        sky = _clip_polygon(self._corners, -row[:2], HORIZON_DOWN - float(row[2]))
+        if len(sky) >= 3:
+            pts = np.rint(sky * 16.0).astype(np.int32)
+            cv2.fillPoly(img, [pts], _lit(self.options.sky_gray, lut), lineType=cv2.LINE_8,
+                         shift=4)
+
+    def _render_platform(self, img: NDArray[Any], K: FloatArray, canvas_wh: tuple[int, int],
+                         c: FloatArray, R_cw: FloatArray, plat: FloatArray, yaw: float,
+                         pad_footprint_m: float, lut: Gray | None,
+                         blur: NDArray[np.float32] | None) -> None:
+        """Draw the platform into img, an image with intrinsics K and size canvas_wh.
+
+        ``pad_footprint_m`` is the size of a full-resolution pixel on the top at the pad."""
+        p = self.pad
+        Wc, Hc = canvas_wh
+        top_z = float(plat[2])
+        if c[2] >= top_z - NEAR_M:  # camera level with or below the top: not seen from above
+            return
+        cy_, sy_ = math.cos(yaw), math.sin(yaw)
+        top_cam = (self._top_corners(plat, yaw) - c) @ R_cw.T
+        clipped = bool(np.any(top_cam[:, 2] < NEAR_M))
+        poly_cam = _clip_polygon(top_cam, np.array([0.0, 0.0, 1.0]), -NEAR_M) if clipped else top_cam
+        if len(poly_cam) < 3:
+            return
+        poly_px = (poly_cam[:, :2] / poly_cam[:, 2:3]) @ K[:2, :2].T + K[:2, 2]
+        silhouette = poly_px
+        hull: NDArray[Any] | None = None  # the box's outline, 1/16 px, when its sides show
+        if p.platform_height_m > 0.0 and not clipped:
+            bottom_cam = top_cam + p.platform_height_m * R_cw[:, 2]
+            if np.all(bottom_cam[:, 2] >= NEAR_M):
+                b_px = (bottom_cam[:, :2] / bottom_cam[:, 2:3]) @ K[:2, :2].T + K[:2, 2]
+                allpts = np.vstack([poly_px, b_px])
+                if np.all(np.abs(allpts) < 1e5):
+                    silhouette = allpts
+                    hull = cv2.convexHull(np.rint(allpts * 16.0).astype(np.int32))
+        hk = 0 if blur is None else blur.shape[0] // 2
+        lo, hi = silhouette.min(axis=0), silhouette.max(axis=0)
+        x0, y0 = max(0, math.floor(lo[0]) - 1 - hk), max(0, math.floor(lo[1]) - 1 - hk)
+        x1, y1 = min(Wc, math.ceil(hi[0]) + 2 + hk), min(Hc, math.ceil(hi[1]) + 2 + hk)
+        if x0 >= x1 or y0 >= y1:
+            return
+        roi = img[y0:y1, x0:x1]
+        out = roi if roi.flags.c_contiguous else roi.copy()  # OpenCV writes into contiguous dst
+        shift16 = np.array([16 * x0, 16 * y0], dtype=np.int32)
+        if hull is not None:  # the sides, as the box's silhouette (the top covers the rest)
+            cv2.fillConvexPoly(out, hull - shift16, _lit(self.options.platform_side_gray, lut),
+                               lineType=cv2.LINE_AA, shift=4)
+        footprint = pad_footprint_m * float(self._K[0, 0] / K[0, 0])
+        lv = textures.platform_level_for(self._platform, footprint)
+        T_plat = np.array([[cy_, -sy_, plat[0]], [sy_, cy_, plat[1]], [0.0, 0.0, 1.0]])
+        M = _translation(-x0, -y0) @ self._plane_homography(K, c, R_cw, top_z) @ T_plat @ lv.A
+        Minv = _inv3(M)
+        src = self._lit_platform(lv, lut)
+        size = (x1 - x0, y1 - y0)
+        flags = cv2.INTER_LINEAR | cv2.WARP_INVERSE_MAP
+        poly16 = np.rint(np.clip(poly_px - [x0, y0], -1e5, 1e5) * 16.0).astype(np.int32)
+        if not clipped:
+            cv2.warpPerspective(src, Minv, size, dst=out, flags=flags,
+                                borderMode=cv2.BORDER_TRANSPARENT)
+        else:  # part of the top is behind the camera: composite through its visible polygon
+            warped = cv2.warpPerspective(src, Minv, size, flags=flags,
+                                         borderMode=cv2.BORDER_CONSTANT)
+            mask = np.zeros((size[1], size[0]), dtype=np.uint8)
+            cv2.fillPoly(mask, [poly16], 255, shift=4)
+            np.copyto(out, warped, where=mask > 0)
+        if blur is not None:
+            # the platform's own motion blur, inside its silhouette grown by the kernel's reach
+            blurred = cv2.filter2D(out, -1, blur, borderType=cv2.BORDER_REPLICATE)
+            mask = np.zeros((size[1], size[0]), dtype=np.uint8)
+            outline = hull - shift16 if hull is not None else poly16
+            outline = outline.reshape(-1, 2)
+            cv2.fillPoly(mask, [outline], 255, shift=4)
+            cv2.polylines(mask, [outline], True, 255, thickness=2 * hk + 1, shift=4)
+            np.copyto(out, blurred, where=mask > 0)
+        if out is not roi:
+            img[y0:y1, x0:x1] = out
+
+    def _lit_platform(self, lv: textures.PlatformLevel, lut: Gray | None) -> Gray:
+        """A platform level under the current lighting, relit only when the LUT changes."""
+        if lut is None:
+            return lv.image
+        key = lut.tobytes()
+        cached = self._lit_cache.get(id(lv))
+        if cached is None or cached[0] != key:
+            cached = (key, np.asarray(cv2.LUT(lv.image, lut), dtype=np.uint8))
+            self._lit_cache[id(lv)] = cached
+        return cached[1]
+
+    # -- sensor effects --
+
+    def motion_blur(
+        self,
+        c: FloatArray,
+        R_cw: FloatArray,
+        vel_ned_mps: FloatArray,
+        omega_body_radps: FloatArray | None,
+        plane_z_m: float,
+    ) -> MotionBlur:
+        """Image motion at the principal point over the exposure, for the plane z = plane_z_m.
+
+        ``vel_ned_mps`` is the camera's velocity relative to the plane. Image velocity of a
+        point at depth Z on the optical axis, for camera velocity v and angular rate ω in the
+        camera frame: ẋ = −v_x/Z − ω_y, ẏ = −v_y/Z + ω_x (normalised coordinates; the
+        interaction matrix at x = y = 0).
+        """
+        T = self.options.exposure_s
+        if T <= 0.0:
+            return MotionBlur(0.0, 0.0)
+        xdot = ydot = 0.0
+        v = R_cw @ vel_ned_mps
+        axis_down = float(R_cw[2, 2])
+        height = plane_z_m - float(c[2])
+        if axis_down > 0.05 and height > NEAR_M:
+            Z = height / axis_down
+            xdot -= v[0] / Z
+            ydot -= v[1] / Z
+        if omega_body_radps is not None:
+            w = self.camera.R_body_cam.T @ omega_body_radps
+            xdot -= w[1]
+            ydot += w[0]
+        return MotionBlur(self.camera.fx * xdot * T, self.camera.fy * ydot * T)
+
+    def _sensor(self, frame: Gray) -> Gray:
+        """Gradient, noise and JPEG (lighting and blur are applied per layer)."""
+        o = self.options
+        img: NDArray[Any] = frame
+        if self._gradient is not None:
+            img = cv2.multiply(img, self._gradient, scale=1.0 / 255.0)
+        if self._noise:
+            span = self._noise_margin + 1
+            pick = int(self._rng.integers(len(self._noise) * span * span))  # frame and offset
+            k, rest = divmod(pick, span * span)
+            dy, dx = divmod(rest, span)
+            pos, neg = self._noise[k]
+            H, W = img.shape
+            img = cv2.subtract(cv2.add(img, pos[dy : dy + H, dx : dx + W]),
+                               neg[dy : dy + H, dx : dx + W])
+        if o.jpeg_quality is not None:
+            ok, buf = cv2.imencode(".jpg", img, [cv2.IMWRITE_JPEG_QUALITY, o.jpeg_quality])
+            decoded = cv2.imdecode(buf, cv2.IMREAD_GRAYSCALE) if ok else None
+            if decoded is not None:
+                img = decoded
+        return np.asarray(img, dtype=np.uint8)
+
+    def _lut(self, t_s: float) -> Gray | None:
+        """The lighting at t_s as a gray-level table; None when it changes nothing."""
+        gain, offset = self.lighting(t_s)
+        if gain == 1.0 and offset == 0.0:
+            return None
+        return np.clip(np.rint(self._levels * gain + offset), 0, 255).astype(np.uint8)
+
+    def lighting(self, t_s: float) -> tuple[float, float]:
+        """Global gain and offset (DN) at time t_s: slow sinusoidal drifts with random phases."""
+        o = self.options
+        w = 2.0 * math.pi / o.light_period_s
+        gain = o.light_gain * (1.0 + o.light_gain_amplitude * math.sin(w * t_s + self._light_phase[0]))
+        offset = o.light_offset_dn + o.light_offset_amplitude_dn * math.sin(
+            w * t_s / 1.618 + self._light_phase[1])
+        return gain, offset
+
+
+BLUR_QUANTUM_PX = 1.0 / 16.0  # kernels are cached for motions rounded to this
+
+
+def blur_kernel(blur: MotionBlur, max_px: float) -> NDArray[np.float32]:
+    """A normalised linear kernel from −d/2 to +d/2 (the frame time is mid-exposure).
+
+    The motion is rounded to 1/16 px and kernels are cached (making one costs ~60 µs).
+    """
+    q = BLUR_QUANTUM_PX
+    return _blur_kernel(round(blur.du_px / q), round(blur.dv_px / q), round(max_px / q))
+
+
+@functools.lru_cache(maxsize=4096)
+def _blur_kernel(du_q: int, dv_q: int, max_q: int) -> NDArray[np.float32]:
+    q = BLUR_QUANTUM_PX
+    du, dv, max_px = du_q * q, dv_q * q, max_q * q
+    length = math.hypot(du, dv)
+    if length > max_px:
+        du, dv = du * max_px / length, dv * max_px / length
+        length = max_px
+    half = math.ceil(max(abs(du), abs(dv)) / 2.0 + 1e-9)
+    size = 2 * half + 1
+    n = max(2, math.ceil(4.0 * length) + 1)
+    steps = np.linspace(-0.5, 0.5, n)
+    x, y = half + steps * du, half + steps * dv  # points along the segment, splatted bilinearly
+    j0, i0 = np.floor(x).astype(np.intp), np.floor(y).astype(np.intp)
+    fx, fy = x - j0, y - i0
+    j1, i1 = np.minimum(j0 + 1, size - 1), np.minimum(i0 + 1, size - 1)  # weight 0 past the edge
+    k = np.zeros((size, size), dtype=np.float64)
+    np.add.at(k, (i0, j0), (1 - fy) * (1 - fx))
+    np.add.at(k, (i0, j1), (1 - fy) * fx)
+    np.add.at(k, (i1, j0), fy * (1 - fx))
+    np.add.at(k, (i1, j1), fy * fx)
+    kernel = (k / k.sum()).astype(np.float32)
+    kernel.flags.writeable = False  # shared by the cache
+    return kernel
+
+
+# --- benchmarks and examples ---------------------------------------------------------------
+
+
+def _hover_pose(rng: np.random.Generator, height_m: float, platform_top_m: float
+                ) -> tuple[FloatArray, FloatArray, FloatArray, float, FloatArray, FloatArray]:
+    pos = np.array([rng.normal(0, 0.1 * height_m), rng.normal(0, 0.1 * height_m),
+                    -(height_m + platform_top_m)])
+    R = euler_to_rot(rng.normal(0, 0.05), rng.normal(0, 0.05), rng.uniform(-math.pi, math.pi))
+    plat = np.array([0.0, 0.0, -platform_top_m])
+    # hover: velocity ~0.3 m/s and body rates ~0.1 rad/s per axis (1 sigma)
+    return pos, R, plat, float(rng.uniform(-math.pi, math.pi)), rng.normal(0, 0.3, 3), \
+        rng.normal(0, 0.1, 3)
+
+
+def render_times_ms(camera: PinholeCamera, pad: Pad, options: RenderOptions, height_m: float,
+                    n_frames: int, seed: int = 0) -> list[float]:
+    """Wall time of each frame (ms), hovering height_m above the pad with small motions."""
+    rng = np.random.default_rng(seed)
+    r = Renderer(camera, pad, options, np.random.default_rng(seed))
+    poses = [_hover_pose(rng, height_m, pad.platform_height_m) for _ in range(n_frames)]
+    times = []
+    for i, (pos, R, plat, yaw, vel, omega) in enumerate(poses):
+        t0 = time.perf_counter()
+        r.render(pos, R, plat, yaw, vel_ned_mps=vel, omega_body_radps=omega, t_s=i * 0.02)
+        times.append((time.perf_counter() - t0) * 1e3)
+    return times
+
+
+def measure_render_fps(camera: PinholeCamera, pad: Pad, options: RenderOptions,
+                       n_frames: int) -> float:
+    """Frames per second on one OpenCV thread: 1 / median frame time over hovers at 1, 5, 15 m."""
+    if n_frames < 3:
+        raise ValueError("measure_render_fps needs at least 3 frames")
+    threads = cv2.getNumThreads()
+    cv2.setNumThreads(1)
+    try:
+        times: list[float] = []
+        for h in (1.0, 5.0, 15.0):
+            times += render_times_ms(camera, pad, options, h, max(1, n_frames // 3))
+    finally:
+        cv2.setNumThreads(threads)
+    return 1e3 / float(np.median(times))
+
+
+def save_examples(camera: PinholeCamera, pad: Pad, out_dir: str | Path, seed: int = 1) -> list[Path]:
+    """Example frames at 1, 5 and 15 m, plain and cluttered, as render_*.png."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    plain = RenderOptions()
+    clutter = RenderOptions(ground_texture="gravel", distractors=120, distractor_radius_m=8.0,
+                            gradient_strength=0.4, noise_std_dn=4.0, jpeg_quality=70)
+    paths = []
+    for name, opts in (("plain", plain), ("clutter", clutter)):
+        r = Renderer(camera, pad, opts, np.random.default_rng(seed))
+        for h in (1.0, 5.0, 15.0):
+            R = euler_to_rot(math.radians(5.0), math.radians(-8.0), math.radians(20.0))
+            pos = np.array([-0.05 * h, 0.1 * h, -(h + pad.platform_height_m)])
+            img = r.render(pos, R, np.array([0.0, 0.0, -pad.platform_height_m]), math.radians(30),
+                           vel_ned_mps=np.array([1.0, 0.0, 0.0]), t_s=3.0)
+            path = out / f"render_{name}_{h:.0f}m.png"
+            cv2.imwrite(str(path), img)
+            paths.append(path)
+    return paths
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m companion.sim.render``: render-time figures and example frames."""
+    import argparse
+
+    from companion.profile import load_named_profile
+
+    ap = argparse.ArgumentParser(description=main.__doc__)
+    ap.add_argument("--profile", default="paper")
+    ap.add_argument("--frames", type=int, default=300, help="frames per height")
+    ap.add_argument("--examples", default=None, help="directory for example PNGs")
+    args = ap.parse_args(argv)
+    prof = load_named_profile(args.profile)
+    cam = PinholeCamera.from_config(prof.camera)
+    cv2.setNumThreads(1)
+    for label, opts in (("default", RenderOptions()),
+                        ("no noise/blur/light", RenderOptions(noise_std_dn=0.0, motion_blur=False,
+                                                              light_gain_amplitude=0.0,
+                                                              light_offset_amplitude_dn=0.0)),
+                        ("ground 1/4", RenderOptions(ground_downscale=4)),
+                        ("clutter", RenderOptions(distractors=120, distractor_radius_m=8.0))):
+        for h in (1.0, 5.0, 15.0):
+            t = render_times_ms(cam, prof.pad, opts, h, args.frames)
+            print(f"{label:22s} h = {h:4.1f} m: median {np.median(t):.3f} ms, "
+                  f"min {np.min(t):.3f}, p90 {np.percentile(t, 90):.3f} -> "
+                  f"{1e3 / np.median(t):.0f} fps")
+        print(f"{label:22s} measure_render_fps: {measure_render_fps(cam, prof.pad, opts, 900):.0f}")
+    if args.examples:
+        for p in save_examples(cam, prof.pad, args.examples):
+            print("wrote", p)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
