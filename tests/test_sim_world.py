@@ -233,7 +233,7 @@ class _RecordingRenderer:
         self.calls: list[tuple[float, np.ndarray]] = []
 
     def render(self, vehicle_pos_ned, R_world_body, platform_pos_ned, platform_yaw_rad, *,
-               vel_ned_mps=None, omega_body_radps=None, t_s=0.0):  # type: ignore[no-untyped-def]
+               vel_ned_mps=None, omega_body_radps=None, t_s=0.0, platform_vel_ned_mps=None):  # type: ignore[no-untyped-def]
         self.calls.append((t_s, np.array(vehicle_pos_ned)))
         return np.full((4, 4), len(self.calls), dtype=np.uint8)
 
