@@ -1,0 +1,539 @@
+"""The EKF bank: up to ``max_filters`` target EKFs, Mahalanobis association, track life cycle.
+
+Per frame (``step`` with a :class:`~companion.messages.Detections`), at the frame's capture
+time t_f and through the vehicle pose interpolated at t_f:
+
+1. every filter is predicted to t_f (eq. 2, P⁻ = F P Fᵀ + Q) and every valid candidate gets
+   its squared Mahalanobis distance Z = rᵀ S⁻¹ r, S = H P⁻ Hᵀ + R (eq. 12–13);
+2. pairs inside the chi-square gate (2 degrees of freedom) are assigned greedily by
+   increasing Z: each filter takes at most one candidate, each candidate goes to at most one
+   filter — the paper's "smallest Z per filter", made exclusive;
+3. assigned filters are updated (eq. 5–7, Joseph form); the rest of the candidates go to a
+   buffer of ``max_buffered_measurements`` as points on the pad's plane;
+4. when a slot is free and enough buffered points from different frames lie on one
+   constant-velocity line (for a still pad: around their mean, as in the paper) a new filter
+   starts there.
+
+Tracks are confirmed after ``confirm_updates`` updates; the primary track is the confirmed
+track with the most updates and is kept until it is dropped (covariance past
+``drop_position_std_m`` or unmeasured for ``drop_unmeasured_s``). Its confidence is
+``min(1, confident_position_std_m / σ_position)``.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import Counter
+from dataclasses import dataclass, fields
+from enum import StrEnum
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy.stats import chi2
+
+from companion.geometry import PinholeCamera
+from companion.messages import Detections, VehicleState
+from companion.profile import Profile
+from companion.tracking.ekf import (
+    FrameGeometry,
+    TargetEKF,
+    inv2,
+    position_std_m,
+    predict_pixel,
+)
+from companion.tracking.models import IPSI, IV, IW, IX, IY, MotionModel
+from companion.tracking.pose_history import FramePose, PoseError, PoseHistory
+
+FloatArray = NDArray[np.float64]
+
+MAX_SEEDS = 3  # points of one frame tried as the newest point of a new track
+
+
+class RejectReason(StrEnum):
+    NON_FINITE = "non_finite"  # a candidate's pixel (or a frame's time) is NaN or infinite
+    OUTSIDE_IMAGE = "outside_image"  # a candidate's centre lies outside the image
+    TIME_BACKWARDS = "time_backwards"  # a frame not after the previous one, or a step back in time
+    FROM_FUTURE = "from_future"  # a frame captured after the step's time
+    NO_POSE = "no_pose"  # the pose history does not cover the frame's capture time
+    BAD_POSE = "bad_pose"  # a pose with non-finite values or a non-unit quaternion
+    POSE_TIME_BACKWARDS = "pose_time_backwards"  # a pose not after the previous pose
+    NO_GROUND_POINT = "no_ground_point"  # an unassigned candidate whose ray misses the pad plane
+    NUMERICAL = "numerical"  # an update refused: it would not have been finite and positive
+
+
+@dataclass(frozen=True)
+class Rejections:
+    """How many inputs were refused, by reason, since the bank started.
+
+    Candidates count one each for pixel problems; frames count once for time and pose problems.
+    """
+
+    non_finite: int = 0
+    outside_image: int = 0
+    time_backwards: int = 0
+    from_future: int = 0
+    no_pose: int = 0
+    bad_pose: int = 0
+    pose_time_backwards: int = 0
+    no_ground_point: int = 0
+    numerical: int = 0
+
+    @property
+    def total(self) -> int:
+        return sum(getattr(self, f.name) for f in fields(self))
+
+    def as_dict(self) -> dict[str, int]:
+        return {f.name: getattr(self, f.name) for f in fields(self)}
+
+
+@dataclass(frozen=True)
+class TargetEstimate:
+    """The target at ``t_s``: NED position (z = the known platform top), velocity, heading ψ
+    (from north towards east, equal to the direction of travel), speed, turn rate.
+
+    ``covariance`` is the filter's state covariance, in the order of ``state_names``
+    (a prefix of north, east, heading, speed, turn rate).
+    """
+
+    t_s: float
+    pos_ned_m: FloatArray
+    vel_ned_mps: FloatArray
+    heading_rad: float
+    speed_mps: float
+    turn_rate_radps: float
+    covariance: FloatArray
+    state_names: tuple[str, ...]
+    track_id: int
+    age_s: float
+    since_update_s: float
+    confidence: float
+    confirmed: bool
+
+    @property
+    def position_std_m(self) -> float:
+        """Square root of the largest eigenvalue of the horizontal position covariance."""
+        return position_std_m(self.covariance)
+
+    @property
+    def pos_cov_ned_m2(self) -> FloatArray:
+        """3×3 position covariance; the vertical is the known platform height (zero variance)."""
+        C = np.zeros((3, 3))
+        C[:2, :2] = self.covariance[:2, :2]
+        return C
+
+
+@dataclass(frozen=True)
+class BankOutput:
+    """What one step of the bank produces for the supervisor."""
+
+    t_s: float
+    primary: TargetEstimate | None
+    tracks: tuple[TargetEstimate, ...]
+    confidence: float  # the primary's, 0 without one
+    confident: bool  # a confirmed primary with σ_position ≤ confident_position_std_m
+    primary_updated: bool  # the primary took a measurement in this step
+    rejections: Rejections
+
+
+def motion_model(profile: Profile) -> MotionModel:
+    """The profile's target model with its process-noise intensities (q = value²)."""
+    tr = profile.tracker
+    qv = tr.velocity_noise_mps**2
+    return MotionModel(
+        kind=tr.model,
+        known_speed_mps=profile.target.expected_speed_mps,
+        noise_density=(
+            qv,
+            qv,
+            tr.heading_rate_noise_radps**2,
+            tr.accel_noise_mps2**2,
+            tr.turn_rate_noise_radps2**2,
+        ),
+    )
+
+
+@dataclass
+class _Track:
+    track_id: int
+    ekf: TargetEKF
+    created_t_s: float
+    last_update_t_s: float
+    n_updates: int = 0
+    cached_prior: tuple[float, FloatArray, FloatArray] | None = None  # (t, x⁻, P⁻)
+
+    def prior(self, t_s: float) -> tuple[FloatArray, FloatArray]:
+        c = self.cached_prior
+        if c is not None and c[0] == t_s:
+            return c[1], c[2]
+        return self.ekf.prior(t_s)
+
+
+@dataclass(frozen=True)
+class _Innovation:
+    x: FloatArray
+    P: FloatArray
+    H: FloatArray
+    S_inv: FloatArray
+    r: FloatArray  # (m, 2) residuals of every candidate
+
+
+class EKFBank:
+    """Bank of target EKFs fed with detections and vehicle poses; a pure core (time is passed)."""
+
+    def __init__(self, profile: Profile) -> None:
+        self.profile = profile
+        self.cfg = profile.tracker
+        self.camera = PinholeCamera.from_config(profile.camera)
+        self.model = motion_model(profile)
+        self.pad_down_m = -profile.pad.platform_height_m
+        self.R = np.eye(2) * self.cfg.pixel_noise_px**2
+        self.gate = float(chi2.ppf(self.cfg.gate_probability, 2))  # eq. (13) threshold
+        self.max_speed_mps = profile.target.max_speed_mps
+        self.poses = PoseHistory(self.cfg.pose_history_s, self.cfg.pose_max_extrapolation_s)
+        self._tracks: list[_Track] = []
+        self._primary_id: int | None = None
+        self._next_id = 1
+        self._last_frame_t_s = -math.inf
+        self._last_step_t_s = -math.inf
+        self._counts: Counter[str] = Counter()
+        self._rejections = Rejections()
+        # buffer of unassigned measurements: capture times and points on the pad plane
+        self._buf_t = np.zeros(0)
+        self._buf_z = np.zeros(0, dtype=np.complex128)
+
+    # -- inputs --------------------------------------------------------------------------
+
+    def add_pose(self, state: VehicleState) -> bool:
+        """Push a vehicle pose into the history; False (and counted) when it is refused."""
+        try:
+            self.poses.add(state)
+        except PoseError as e:
+            self._counts[e.reason] += 1
+            return False
+        return True
+
+    def step(self, detections: Detections | None, t_s: float) -> BankOutput:
+        """Process one frame's candidates (or none) and report the tracks at ``t_s`` (now)."""
+        if not math.isfinite(t_s) or t_s < self._last_step_t_s:
+            self._counts[
+                RejectReason.NON_FINITE if not math.isfinite(t_s) else RejectReason.TIME_BACKWARDS
+            ] += 1
+            if not math.isfinite(self._last_step_t_s):
+                return BankOutput(t_s=0.0, primary=None, tracks=(), confidence=0.0,
+                                  confident=False, primary_updated=False,
+                                  rejections=self.rejections)
+            t_s, detections = self._last_step_t_s, None
+        self._last_step_t_s = t_s
+        updated: set[int] = set()
+        if detections is not None:
+            updated = self._process(detections, t_s)
+        return self._maintain(t_s, updated)
+
+    # -- outputs -------------------------------------------------------------------------
+
+    @property
+    def rejections(self) -> Rejections:
+        if sum(self._counts.values()) != self._rejections.total:
+            self._rejections = Rejections(**{r.value: self._counts[r.value] for r in RejectReason})
+        return self._rejections
+
+    @property
+    def n_tracks(self) -> int:
+        return len(self._tracks)
+
+    def predict(self, t_s: float) -> TargetEstimate | None:
+        """The primary track predicted to ``t_s`` (eq. 20), without changing any filter."""
+        track = self._primary()
+        if track is None or not math.isfinite(t_s):
+            return None
+        return self._estimate(track, t_s)
+
+    # -- internals -----------------------------------------------------------------------
+
+    def _primary(self) -> _Track | None:
+        for tr in self._tracks:
+            if tr.track_id == self._primary_id:
+                return tr
+        return None
+
+    def _estimate(self, tr: _Track, t_s: float, prior: tuple[FloatArray, FloatArray] | None = None
+                  ) -> TargetEstimate:
+        x, P = tr.prior(t_s) if prior is None else prior
+        psi = float(x[IPSI])
+        psi = (psi + math.pi) % (2.0 * math.pi) - math.pi
+        speed = self.model.speed(x)
+        confirmed = tr.n_updates >= self.cfg.confirm_updates
+        std = position_std_m(P)
+        conf = min(1.0, self.cfg.confident_position_std_m / std) if confirmed and std > 0 else 0.0
+        return TargetEstimate(
+            t_s=t_s,
+            pos_ned_m=np.array([x[IX], x[IY], self.pad_down_m]),
+            vel_ned_mps=np.array([speed * math.cos(psi), speed * math.sin(psi), 0.0]),
+            heading_rad=psi,
+            speed_mps=speed,
+            turn_rate_radps=self.model.turn_rate(x),
+            covariance=0.5 * (P + P.T),
+            state_names=self.model.state_names,
+            track_id=tr.track_id,
+            age_s=t_s - tr.created_t_s,
+            since_update_s=t_s - tr.last_update_t_s,
+            confidence=conf,
+            confirmed=confirmed,
+        )
+
+    def _process(self, det: Detections, now_s: float) -> set[int]:
+        t = float(det.t_s)
+        if not math.isfinite(t):
+            self._counts[RejectReason.NON_FINITE] += 1
+            return set()
+        if t > now_s + 1e-9:
+            self._counts[RejectReason.FROM_FUTURE] += 1
+            return set()
+        if t <= self._last_frame_t_s:
+            self._counts[RejectReason.TIME_BACKWARDS] += 1
+            return set()
+        try:
+            pose = self.poses.at(t)
+        except PoseError as e:
+            self._counts[e.reason] += 1
+            return set()
+        self._last_frame_t_s = t
+        if not det.candidates:
+            return set()
+        zs = self._valid_pixels(det)
+        if zs.shape[0] == 0:
+            return set()
+
+        # eq. (12)–(13) for every filter against every candidate; Z inside the gate
+        frame = FrameGeometry.of(self.camera, pose)
+        pairs: list[tuple[float, int, int]] = []
+        innovations: list[_Innovation | None] = []
+        for i, tr in enumerate(self._tracks):
+            x_p, P_p = tr.ekf.prior(t)
+            tr.cached_prior = (t, x_p, P_p)
+            pred = predict_pixel(self.camera, x_p, self.pad_down_m, frame)
+            S_inv = None if pred is None else inv2(tr.ekf.innovation_covariance(pred.H, P_p,
+                                                                                 self.R))
+            if pred is None or S_inv is None:
+                innovations.append(None)
+                continue
+            r = zs - pred.uv_px
+            d2 = ((r @ S_inv) * r).sum(axis=1)  # Z = rᵀ S⁻¹ r, eq. (13)
+            innovations.append(_Innovation(x_p, P_p, pred.H, S_inv, r))
+            pairs.extend((float(d2[j]), i, int(j)) for j in np.flatnonzero(d2 <= self.gate))
+        # greedy by increasing Z: one candidate per filter, one filter per candidate
+        pairs.sort()
+        used_tracks: set[int] = set()
+        used_cands: set[int] = set()
+        updated: set[int] = set()
+        for _, i, j in pairs:
+            if i in used_tracks or j in used_cands:
+                continue
+            used_tracks.add(i)
+            used_cands.add(j)
+            inn = innovations[i]
+            assert inn is not None
+            tr = self._tracks[i]
+            if tr.ekf.update(t, inn.x, inn.P, inn.r[j], inn.H, self.R, inn.S_inv):
+                tr.last_update_t_s = t
+                tr.n_updates += 1
+                tr.cached_prior = None
+                updated.add(tr.track_id)
+            else:
+                self._counts[RejectReason.NUMERICAL] += 1
+        if len(used_cands) < zs.shape[0]:
+            rest = [j for j in range(zs.shape[0]) if j not in used_cands]
+            self._buffer(t, zs[rest], pose, frame)
+        return updated
+
+    def _valid_pixels(self, det: Detections) -> FloatArray:
+        """The candidates' centres (m, 2) that are finite and inside the image; counts the rest."""
+        uv = np.array([(c.u_px, c.v_px) for c in det.candidates], dtype=np.float64)
+        finite = np.isfinite(uv).all(axis=1)
+        if not finite.all():
+            self._counts[RejectReason.NON_FINITE] += int(np.count_nonzero(~finite))
+            uv = uv[finite]
+        inside = self.camera.in_image(uv)
+        if not inside.all():
+            self._counts[RejectReason.OUTSIDE_IMAGE] += int(np.count_nonzero(~inside))
+            uv = uv[inside]
+        return uv
+
+    def _point_sigma_m(self, pose: FramePose) -> float:
+        """The pixel noise as a distance on the pad plane at this pose's depth."""
+        depth_m = max(self.pad_down_m - float(pose.pos_ned_m[2]), 0.1)
+        return self.cfg.pixel_noise_px * depth_m / min(self.camera.fx, self.camera.fy)
+
+    def _tolerance_m(self, pose: FramePose) -> float:
+        """How far a buffered point may lie from a line to belong to it: 6 σ of the pixel
+        noise on the pad plane (at least 5 cm), at most ``init_agreement_m``."""
+        return min(self.cfg.init_agreement_m, max(6.0 * self._point_sigma_m(pose), 0.05))
+
+    def _buffer(self, t: float, uv: FloatArray, pose: FramePose, frame: FrameGeometry) -> None:
+        """Put unassigned candidates on the pad plane into the buffer; maybe start a filter.
+
+        Points on the plane are kept as complex numbers north + i·east (distances are |a − b|).
+        """
+        rays = frame.rays_ned(self.camera, uv)
+        o = frame.origin_ned_m
+        height = self.pad_down_m - float(o[2])  # > 0 when the camera is above the pad
+        ok = rays[:, 2] > 1e-9 if height > 0.0 else np.zeros(rays.shape[0], dtype=bool)
+        if not ok.all():
+            self._counts[RejectReason.NO_GROUND_POINT] += rays.shape[0] - int(ok.sum())
+            if not ok.any():
+                return
+            rays = rays[ok]
+        s = height / rays[:, 2]
+        z = (float(o[0]) + 1j * float(o[1])) + s * (rays[:, 0] + 1j * rays[:, 1])
+        keep = self._buf_t >= t - self.cfg.init_window_s
+        self._buf_t = np.concatenate([self._buf_t[keep], np.full(z.shape[0], t)])
+        self._buf_z = np.concatenate([self._buf_z[keep], z])
+        # support of a point: points of other frames a platform no faster than max_speed_mps
+        # could connect it with, within the noise-level tolerance
+        tol = self._tolerance_m(pose)
+        dt = np.abs(self._buf_t[:, None] - self._buf_t)
+        near = np.abs(self._buf_z[:, None] - self._buf_z) <= tol + self.max_speed_mps * dt
+        score = (near & (dt > 0.0)).sum(axis=1)
+        excess = self._buf_t.shape[0] - self.cfg.max_buffered_measurements
+        if excess > 0:  # evict the least supported points, the oldest first among equals
+            keep_idx = np.sort(np.lexsort((self._buf_t, score))[excess:])
+            self._buf_t, self._buf_z = self._buf_t[keep_idx], self._buf_z[keep_idx]
+            score = score[keep_idx]
+        if len(self._tracks) < self.cfg.max_filters:
+            self._try_start(t, score, pose, tol)
+
+    def _try_start(self, t: float, score: NDArray[np.int_], pose: FramePose, tol: float) -> None:
+        """Start a filter on the best constant-velocity line through buffered points.
+
+        Hypotheses: a point of this frame (the seed) and one of an earlier frame give a
+        velocity; the points within ``tol`` of that line, one per frame, are its support. The
+        support must cover at least half of the camera frames it spans (clutter scattered over
+        the buffer's window can line up; a pad seen in most frames does not need to).
+        """
+        need = self.cfg.init_min_measurements
+        times, z = self._buf_t, self._buf_z
+        seeds = np.flatnonzero((times == t) & (score >= need - 1))
+        if seeds.size == 0 or len(set(times.tolist())) < need:
+            return
+        if seeds.size > MAX_SEEDS:  # the best supported points of this frame
+            seeds = seeds[np.argsort(-score[seeds], kind="stable")[:MAX_SEEDS]]
+        earlier = np.flatnonzero(times < t)
+        if earlier.size == 0:
+            return
+        # velocity hypotheses (S seeds × P earlier points) and every point's distance to each
+        v = (z[seeds, None] - z[earlier]) / (t - times[earlier])
+        err = np.abs(z[seeds, None, None] + (times - t) * v[:, :, None] - z)  # (S, P, m)
+        inl = err <= tol
+        inl &= (np.abs(v) <= self.max_speed_mps)[:, :, None]
+        counts = inl.sum(axis=2)
+        best: NDArray[np.int_] | None = None
+        for flat in np.argsort(-counts, axis=None, kind="stable")[:MAX_SEEDS]:
+            si, k = divmod(int(flat), earlier.size)
+            if counts[si, k] < need:
+                break
+            chosen: dict[float, int] = {}  # one point per frame: the one nearest the line
+            for m in np.flatnonzero(inl[si, k]):
+                f = float(times[m])
+                if f not in chosen or err[si, k, m] < err[si, k, chosen[f]]:
+                    chosen[f] = int(m)
+            idx = np.array(sorted(chosen.values()))
+            # a pad is seen in most frames: at least half of the frames the points span
+            span_frames = (t - float(times[idx[0]])) * self.profile.camera.rate_hz + 1.0
+            if idx.size >= max(need, 0.5 * span_frames) and (best is None or idx.size > best.size):
+                best = idx
+        if best is not None and self._start_filter(t, best, pose):
+            keep = np.ones(times.shape[0], dtype=bool)
+            keep[best] = False
+            self._buf_t, self._buf_z = self._buf_t[keep], self._buf_z[keep]
+
+    def _start_filter(self, t: float, idx: NDArray[np.int_], pose: FramePose) -> bool:
+        """Least-squares line p(τ) = a + b τ through the points (τ = 0 now): a filter at a.
+
+        For a still pad this is the paper's start at the mean of consistent measurements.
+        """
+        tau = self._buf_t[idx] - t
+        xy = np.stack([self._buf_z[idx].real, self._buf_z[idx].imag], axis=1)
+        A = np.stack([np.ones_like(tau), tau], axis=1)
+        AtA = A.T @ A
+        if abs(np.linalg.det(AtA)) < 1e-12:
+            return False
+        coef = np.linalg.solve(AtA, A.T @ xy)  # rows: a (position now), b (velocity)
+        resid = xy - A @ coef
+        pos, vel = coef[0], coef[1]
+        speed_fit = float(np.linalg.norm(vel))
+        if speed_fit > self.max_speed_mps:
+            return False
+        # the points must fit the line at the pixel noise (projected to this depth): a
+        # chi-square test on the 2(m − 2) residual degrees of freedom keeps clutter out
+        sigma_pt = self._point_sigma_m(pose)
+        dof = max(1, idx.size - 2)
+        ssr = float(np.sum(resid**2))
+        if ssr / sigma_pt**2 > chi2.ppf(self.cfg.gate_probability, 2 * dof):
+            return False
+        sigma2 = max(sigma_pt**2, ssr / (2 * dof))
+        C = np.linalg.inv(AtA) * sigma2
+        var_pos = 4.0 * C[0, 0] + 0.02**2
+        var_vel = 4.0 * C[1, 1] + 0.05**2
+        model = self.model
+        n = model.n
+        x0 = np.zeros(n)
+        x0[IX], x0[IY] = pos
+        x0[IPSI] = math.atan2(float(vel[1]), float(vel[0]))
+        speed_ref = speed_fit if n > IV else max(speed_fit, model.known_speed_mps)
+        var_psi = min(var_vel / max(speed_ref, 1e-3) ** 2, 1.5**2)
+        P0 = np.zeros((n, n))
+        P0[IX, IX] = P0[IY, IY] = var_pos
+        P0[IPSI, IPSI] = var_psi
+        if n > IV:
+            x0[IV] = speed_fit
+            P0[IV, IV] = var_vel
+        if n > IW:
+            P0[IW, IW] = (0.5 * math.radians(self.profile.target.max_turn_rate_dps)) ** 2 + 1e-4
+        ekf = TargetEKF(model, x0, P0, t)
+        self._tracks.append(_Track(self._next_id, ekf, created_t_s=t, last_update_t_s=t))
+        self._next_id += 1
+        return True
+
+    def _maintain(self, now_s: float, updated: set[int]) -> BankOutput:
+        cfg = self.cfg
+        alive: list[tuple[_Track, tuple[FloatArray, FloatArray]]] = []
+        for tr in self._tracks:
+            prior = tr.prior(now_s)
+            unmeasured = now_s - tr.last_update_t_s
+            confirmed = tr.n_updates >= cfg.confirm_updates
+            if position_std_m(prior[1]) > cfg.drop_position_std_m or unmeasured > cfg.drop_unmeasured_s:
+                continue
+            if not confirmed and unmeasured > cfg.init_window_s:
+                continue
+            alive.append((tr, prior))
+        # two filters on one target: keep the primary, else the one with more updates
+        alive.sort(key=lambda a: (a[0].track_id != self._primary_id, -a[0].n_updates))
+        kept: list[tuple[_Track, tuple[FloatArray, FloatArray]]] = []
+        for tr, prior in alive:
+            n, e = float(prior[0][IX]), float(prior[0][IY])
+            if all(math.hypot(n - float(k[1][0][IX]), e - float(k[1][0][IY]))
+                   > cfg.init_agreement_m for k in kept):
+                kept.append((tr, prior))
+        kept.sort(key=lambda a: a[0].track_id)
+        self._tracks = [k[0] for k in kept]
+        if self._primary() is None:
+            confirmed_tracks = [tr for tr in self._tracks if tr.n_updates >= cfg.confirm_updates]
+            self._primary_id = (
+                max(confirmed_tracks, key=lambda tr: (tr.n_updates, -tr.track_id)).track_id
+                if confirmed_tracks else None
+            )
+        estimates = tuple(self._estimate(tr, now_s, prior) for tr, prior in kept)
+        primary = next((e for e in estimates if e.track_id == self._primary_id), None)
+        confident = (
+            primary is not None and primary.confirmed
+            and primary.position_std_m <= cfg.confident_position_std_m
+        )
+        return BankOutput(
+            t_s=now_s,
+            primary=primary,
+            tracks=estimates,
+            confidence=primary.confidence if primary is not None else 0.0,
+            confident=confident,
+            primary_updated=primary is not None and primary.track_id in updated,
+            rejections=self.rejections,
+        )
