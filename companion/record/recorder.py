@@ -1,0 +1,346 @@
+"""The flight recorder: one MCAP file per flight, written with foxglove-sdk.
+
+Topics (log time = the flight's ``t_s`` in nanoseconds; simulated or monotonic time):
+
+============================  ===========================  ====================================
+topic                         schema                       what
+============================  ===========================  ====================================
+/camera/image                 foxglove.CompressedImage     the onboard frames as JPEG, at a
+                                                           reduced rate (``image_rate_hz``)
+/camera/calibration           foxglove.CameraCalibration   the intrinsics, with each image
+/camera/annotations           foxglove.ImageAnnotations    the candidates as boxes, the tracked
+                                                           pad as a circle
+/tf                           foxglove.FrameTransforms     map (ENU, for the 3D panel) → world
+                                                           (NED) → vehicle → camera; world →
+                                                           pad_estimate, world → pad (truth)
+/companion/inputs             companion.PipelineInputs     everything the cores read, lossless
+/companion/detections         companion.Detections         one message per frame
+/companion/estimate           companion.Estimate           per period
+/companion/plan               companion.Plan               per planner output
+/companion/setpoint           companion.Setpoint           the supervisor's output per period
+/companion/telemetry          companion.Telemetry          the reported vehicle, per period
+/companion/transitions        companion.Transition         per state change
+/companion/truth              companion.Truth              simulator only
+============================  ===========================  ====================================
+
+The profile, the start mode and the pipeline's ground height go in the ``companion`` metadata
+record, written first, so a file cut short by a killed process still replays.
+
+Crash safety: MCAP chunks are written whole; the writer finishes the current chunk and flushes
+it to the OS every ``flush_period_s`` of flight time (and whenever a chunk reaches
+``chunk_size_bytes``). A process killed with SIGKILL leaves every message up to the last
+finished chunk readable (:mod:`companion.record.reader` reads such a file record by record).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from types import TracebackType
+from typing import Protocol
+
+import cv2
+import foxglove
+import numpy as np
+from foxglove.channels import (
+    CameraCalibrationChannel,
+    CompressedImageChannel,
+    FrameTransformsChannel,
+    ImageAnnotationsChannel,
+)
+from foxglove.mcap import MCAPWriteOptions
+from foxglove.messages import (
+    CameraCalibration,
+    CircleAnnotation,
+    Color,
+    CompressedImage,
+    FrameTransform,
+    FrameTransforms,
+    ImageAnnotations,
+    Point2,
+    PointsAnnotation,
+    PointsAnnotationType,
+    Quaternion,
+    Timestamp,
+    Vector3,
+)
+from numpy.typing import NDArray
+
+from companion.geometry import PinholeCamera, rot_to_quat
+from companion.messages import Detections, VehicleState
+from companion.mission.pipeline import PipelineInputs, PipelineOutput
+from companion.mission.supervisor import StartMode
+from companion.profile import Profile
+from companion.record import codec
+from companion.tracking.bank import TargetEstimate
+
+FORMAT = "companion-flight/1"
+METADATA_NAME = "companion"
+
+TOPIC_IMAGE = "/camera/image"
+TOPIC_CALIBRATION = "/camera/calibration"
+TOPIC_ANNOTATIONS = "/camera/annotations"
+TOPIC_TF = "/tf"
+TOPIC_INPUTS = "/companion/inputs"
+TOPIC_DETECTIONS = "/companion/detections"
+TOPIC_ESTIMATE = "/companion/estimate"
+TOPIC_PLAN = "/companion/plan"
+TOPIC_SETPOINT = "/companion/setpoint"
+TOPIC_TELEMETRY = "/companion/telemetry"
+TOPIC_TRANSITIONS = "/companion/transitions"
+TOPIC_TRUTH = "/companion/truth"
+
+_JSON_TOPICS = {
+    TOPIC_INPUTS: "companion.PipelineInputs",
+    TOPIC_DETECTIONS: "companion.Detections",
+    TOPIC_ESTIMATE: "companion.Estimate",
+    TOPIC_PLAN: "companion.Plan",
+    TOPIC_SETPOINT: "companion.Setpoint",
+    TOPIC_TELEMETRY: "companion.Telemetry",
+    TOPIC_TRANSITIONS: "companion.Transition",
+    TOPIC_TRUTH: "companion.Truth",
+}
+
+# NED → ENU (Foxglove's 3D panel has z up): x_enu = y_ned, y_enu = x_ned, z_enu = −z_ned
+_R_ENU_NED = np.array([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])
+_RED = Color(r=1.0, g=0.2, b=0.2, a=1.0)
+_GREEN = Color(r=0.1, g=1.0, b=0.2, a=1.0)
+
+
+class PadTruthLike(Protocol):
+    """The simulator's platform state (companion.sim.platform.PlatformState has these)."""
+
+    @property
+    def pos_ned_m(self) -> NDArray[np.float64]: ...
+    @property
+    def vel_ned_mps(self) -> NDArray[np.float64]: ...
+    @property
+    def yaw_rad(self) -> float: ...
+
+
+@dataclass(frozen=True)
+class RecorderOptions:
+    """``image_rate_hz`` 0 records no images (a small log); frames come in at the camera's rate
+    and one is kept whenever ``1 / image_rate_hz`` has passed since the last kept one."""
+
+    image_rate_hz: float = 10.0
+    jpeg_quality: int = 80
+    chunk_size_bytes: int = 256 * 1024
+    flush_period_s: float = 1.0
+
+    def __post_init__(self) -> None:
+        if not (math.isfinite(self.image_rate_hz) and self.image_rate_hz >= 0.0):
+            raise ValueError(f"image_rate_hz must be finite and ≥ 0, got {self.image_rate_hz}")
+        if not 1 <= self.jpeg_quality <= 100:
+            raise ValueError(f"jpeg_quality must be in 1..100, got {self.jpeg_quality}")
+        if self.chunk_size_bytes < 1024:
+            raise ValueError(f"chunk_size_bytes must be ≥ 1024, got {self.chunk_size_bytes}")
+        if not (math.isfinite(self.flush_period_s) and self.flush_period_s > 0.0):
+            raise ValueError(f"flush_period_s must be finite and > 0, got {self.flush_period_s}")
+
+
+def log_time_ns(t_s: float) -> int:
+    """A flight time as an MCAP log time (ns); flight times are finite and not negative."""
+    if not math.isfinite(t_s) or t_s < 0.0:
+        raise ValueError(f"flight time must be finite and ≥ 0 s for the log, got {t_s}")
+    return round(t_s * 1e9)
+
+
+def _stamp(t_s: float) -> Timestamp:
+    ns = log_time_ns(t_s)
+    return Timestamp(ns // 1_000_000_000, ns % 1_000_000_000)
+
+
+def _quat(R: NDArray[np.float64]) -> Quaternion:
+    w, x, y, z = (float(c) for c in rot_to_quat(R))
+    return Quaternion(x=x, y=y, z=z, w=w)
+
+
+def _transform(t_s: float, parent: str, child: str, pos: NDArray[np.float64],
+               R: NDArray[np.float64]) -> FrameTransform:
+    return FrameTransform(timestamp=_stamp(t_s), parent_frame_id=parent, child_frame_id=child,
+                          translation=Vector3(x=float(pos[0]), y=float(pos[1]), z=float(pos[2])),
+                          rotation=_quat(R))
+
+
+def _rot_yaw(yaw_rad: float) -> NDArray[np.float64]:
+    c, s = math.cos(yaw_rad), math.sin(yaw_rad)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def pad_pixel(camera: PinholeCamera, pad_ned_m: NDArray[np.float64],
+              vehicle: VehicleState) -> NDArray[np.float64] | None:
+    """Where a pad position projects in the image (OpenCV pixels), None when not in view."""
+    p_cam = camera.world_to_cam(pad_ned_m, vehicle.pos_ned_m, vehicle.R_world_body)
+    if not p_cam[2] > 0.05:
+        return None
+    uv = camera.project(p_cam)
+    return uv if bool(camera.in_image(uv)) and np.all(np.isfinite(uv)) else None
+
+
+class FlightRecorder:
+    """Writes one flight to ``path`` (an MCAP file). Use as a context manager, or ``close()``.
+
+    Call :meth:`period` once per pipeline step with its inputs and output, :meth:`frame` for
+    each camera frame (with its detections), and, in the simulator, :meth:`truth` once per
+    period after the world stepped.
+    """
+
+    def __init__(self, path: str | Path, profile: Profile, *, start: StartMode = StartMode.GROUND,
+                 ground_down_m: float = 0.0, scenario: str = "", seed: int | None = None,
+                 options: RecorderOptions | None = None, overwrite: bool = True) -> None:
+        self.path = Path(path)
+        self.profile = profile
+        self.start = start
+        self.ground_down_m = float(ground_down_m)
+        self.options = options or RecorderOptions()
+        self.camera = PinholeCamera.from_config(profile.camera)
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self._ctx = foxglove.Context()  # our own: parallel recorders share nothing
+        self._writer = foxglove.open_mcap(
+            self.path, allow_overwrite=overwrite, context=self._ctx,
+            writer_options=MCAPWriteOptions(chunk_size=self.options.chunk_size_bytes))
+        self._writer.write_metadata(METADATA_NAME, {
+            "format": FORMAT,
+            "profile_json": profile.model_dump_json(),
+            "start": start.value,
+            "ground_down_m": repr(self.ground_down_m),
+            "scenario": scenario,
+            "seed": "" if seed is None else str(seed),
+        })
+        self._json = {
+            topic: foxglove.Channel(
+                topic, context=self._ctx, message_encoding="json",
+                schema=foxglove.Schema(name=name, encoding="jsonschema",
+                                       data=codec.dumps(codec.SCHEMAS[name])))
+            for topic, name in _JSON_TOPICS.items()
+        }
+        self._image = CompressedImageChannel(TOPIC_IMAGE, context=self._ctx)
+        self._calibration = CameraCalibrationChannel(TOPIC_CALIBRATION, context=self._ctx)
+        self._annotations = ImageAnnotationsChannel(TOPIC_ANNOTATIONS, context=self._ctx)
+        self._tf = FrameTransformsChannel(TOPIC_TF, context=self._ctx)
+        self.periods = 0
+        self.images = 0
+        self._last_image_t_s = -math.inf
+        self._last_flush_t_s: float | None = None
+        self._closed = False
+
+    # -- context manager --
+
+    def __enter__(self) -> FlightRecorder:
+        return self
+
+    def __exit__(self, exc_type: type[BaseException] | None, exc: BaseException | None,
+                 tb: TracebackType | None) -> None:
+        self.close()
+
+    def close(self) -> None:
+        if not self._closed:
+            self._closed = True
+            self._writer.close()
+
+    def flush(self) -> None:
+        """Finish the current chunk and hand it to the OS (a kill after this loses nothing)."""
+        self._writer.flush()
+
+    # -- what the runner calls --
+
+    def _log(self, topic: str, msg: codec.JsonDict, t_s: float) -> None:
+        if self._closed:
+            raise RuntimeError(f"{self.path}: the flight recorder is closed")
+        self._json[topic].log(codec.dumps(msg), log_time=log_time_ns(t_s))
+
+    @property
+    def _current(self) -> int:
+        return self.periods - 1
+
+    def period(self, inputs: PipelineInputs, output: PipelineOutput) -> None:
+        """One pipeline step: its inputs (lossless) and every stage's output."""
+        k = self.periods
+        self.periods += 1
+        t = inputs.t_s
+        self._log(TOPIC_INPUTS, codec.encode_inputs(k, inputs), t)
+        for d in inputs.detections:
+            self._log(TOPIC_DETECTIONS, {"period": k, **codec.encode_detections(d)}, t)
+        self._log(TOPIC_ESTIMATE, codec.encode_estimate(k, t, output.estimate, output.bank), t)
+        if output.planner is not None:
+            self._log(TOPIC_PLAN, codec.encode_plan(k, output.planner), t)
+        for tr in output.supervisor.transitions:
+            self._log(TOPIC_TRANSITIONS, codec.encode_transition(k, tr), t)
+        # the setpoint last of the period's own messages: a period whose setpoint is in the
+        # file is complete (messages reach the file in order), the reader's rule for a cut file
+        self._log(TOPIC_SETPOINT, codec.encode_supervisor(k, output.supervisor), t)
+        self._log(TOPIC_TELEMETRY, codec.encode_telemetry(k, inputs, output.supervisor), t)
+        self._transforms(t, inputs.vehicle, output.estimate)
+        if self._last_flush_t_s is None:
+            self._last_flush_t_s = t
+        elif t - self._last_flush_t_s >= self.options.flush_period_s:
+            self.flush()
+            self._last_flush_t_s = t
+
+    def _transforms(self, t_s: float, vehicle: VehicleState | None,
+                    est: TargetEstimate | None) -> None:
+        tfs = [_transform(t_s, "map", "world", np.zeros(3), _R_ENU_NED)]
+        if vehicle is not None and vehicle.is_finite():
+            tfs.append(_transform(t_s, "world", "vehicle", vehicle.pos_ned_m, vehicle.R_world_body))
+            tfs.append(_transform(t_s, "vehicle", "camera", self.camera.t_body_cam_m,
+                                  self.camera.R_body_cam))
+        if est is not None and np.all(np.isfinite(est.pos_ned_m)) and math.isfinite(est.heading_rad):
+            tfs.append(_transform(t_s, "world", "pad_estimate", est.pos_ned_m,
+                                  _rot_yaw(est.heading_rad)))
+        self._tf.log(FrameTransforms(transforms=tfs), log_time=log_time_ns(t_s))
+
+    def truth(self, t_s: float, vehicle: VehicleState, pad: PadTruthLike) -> None:
+        """The simulator's true vehicle and pad at ``t_s`` (after the current period's step)."""
+        self._log(TOPIC_TRUTH, {
+            "period": self._current, "t_s": codec.num(t_s),
+            "vehicle": {"pos_ned_m": codec.arr(vehicle.pos_ned_m),
+                        "vel_ned_mps": codec.arr(vehicle.vel_ned_mps),
+                        "q_world_body": codec.arr(vehicle.q_world_body)},
+            "pad": {"pos_ned_m": codec.arr(pad.pos_ned_m), "vel_ned_mps": codec.arr(pad.vel_ned_mps),
+                    "yaw_rad": codec.num(pad.yaw_rad)},
+        }, t_s)
+        self._tf.log(FrameTransforms(transforms=[
+            _transform(t_s, "world", "pad", np.asarray(pad.pos_ned_m), _rot_yaw(pad.yaw_rad)),
+            _transform(t_s, "world", "vehicle_true", np.asarray(vehicle.pos_ned_m),
+                       vehicle.R_world_body),
+        ]), log_time=log_time_ns(t_s))
+
+    def frame(self, image: NDArray[np.uint8], t_s: float, detections: Detections,
+              estimate: TargetEstimate | None, vehicle: VehicleState | None) -> bool:
+        """A camera frame at its capture time; kept at ``image_rate_hz``. True when written."""
+        rate = self.options.image_rate_hz
+        if rate <= 0.0 or t_s - self._last_image_t_s < 1.0 / rate - 1e-9:
+            return False
+        ok, jpeg = cv2.imencode(".jpg", image, [cv2.IMWRITE_JPEG_QUALITY, self.options.jpeg_quality])
+        if not ok:
+            raise ValueError(f"frame {detections.frame_id}: cannot encode the image as JPEG")
+        self._last_image_t_s = t_s
+        ns, stamp = log_time_ns(t_s), _stamp(t_s)
+        self._image.log(CompressedImage(timestamp=stamp, frame_id="camera", data=jpeg.tobytes(),
+                                        format="jpeg"), log_time=ns)
+        c = self.camera
+        self._calibration.log(CameraCalibration(
+            timestamp=stamp, frame_id="camera", width=c.width_px, height=c.height_px,
+            distortion_model="plumb_bob", D=list(c.dist),
+            K=[float(x) for x in c.K.ravel()], R=[1.0, 0, 0, 0, 1.0, 0, 0, 0, 1.0],
+            P=[c.fx, 0.0, c.cx, 0.0, 0.0, c.fy, c.cy, 0.0, 0.0, 0.0, 1.0, 0.0]), log_time=ns)
+        # Foxglove's pixel origin is the top-left pixel's corner, OpenCV's its centre: + 0.5
+        boxes = [PointsAnnotation(
+            timestamp=stamp, type=PointsAnnotationType.LineLoop, outline_color=_RED, thickness=2.0,
+            points=[Point2(x=cd.u_px + 0.5 + sx * cd.width_px / 2, y=cd.v_px + 0.5 + sy * cd.height_px / 2)
+                    for sx, sy in ((-1, -1), (1, -1), (1, 1), (-1, 1))])
+            for cd in detections.candidates]
+        circles = []
+        if estimate is not None and vehicle is not None and vehicle.is_finite():
+            uv = pad_pixel(c, estimate.pos_ned_m, vehicle)
+            if uv is not None:
+                circles.append(CircleAnnotation(
+                    timestamp=stamp, position=Point2(x=float(uv[0]) + 0.5, y=float(uv[1]) + 0.5),
+                    diameter=16.0, thickness=3.0, outline_color=_GREEN,
+                    fill_color=Color(r=0.0, g=0.0, b=0.0, a=0.0)))
+        self._annotations.log(ImageAnnotations(timestamp=stamp, circles=circles, points=boxes),
+                              log_time=ns)
+        self.images += 1
+        return True
