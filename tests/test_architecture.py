@@ -21,7 +21,8 @@ def _core_files() -> list[Path]:
     for c in CORES:
         p = PKG / c
         files += sorted(p.rglob("*.py")) if p.is_dir() else [p] if p.exists() else []
-    return [f for f in files if f.name != "bench.py"]  # benchmarks time things by design
+    # benchmarks and offline figure programs time their own runs by design
+    return [f for f in files if f.name not in ("bench.py", "montecarlo.py", "figures.py")]
 
 
 @pytest.mark.parametrize("path", _core_files(), ids=lambda p: str(p.relative_to(PKG)))

@@ -75,7 +75,7 @@ def test_campaign_records_runs_that_raise_as_error_rows(tmp_path: Path) -> None:
     data = json.loads((out / "campaign.json").read_text())
     outcomes = sorted(str(r["outcome"]) for r in data["runs"])
     assert outcomes == ["None", "timeout"]
-    err = [r for r in data["runs"] if r["outcome"] is None][0]
+    err = next(r for r in data["runs"] if r["outcome"] is None)
     assert "missing.yaml" in err["error"]
     assert data["summary"][-1]["errors"] == 1
     assert len((out / "campaign.csv").read_text().splitlines()) == 3
