@@ -282,6 +282,10 @@ class ControlGains(Model):
     chase_kd: PosVec3 = (2.0, 2.0, 2.5)
     chase_ki: NonNegVec3 = (0.1, 0.1, 0.2)
     chase_integral_limit_m_s: Pos = 2.0
+    chase_max_accel_mps2: Pos = Field(
+        default=2.5,
+        description="horizontal acceleration of the hover chase (tilt, and so camera swing)",
+    )
     attitude_kp: PosVec3 = Field(description="roll, pitch, yaw proportional gains (rad/s per rad)")
     attitude_kd: PosVec3 = Field(description="roll, pitch, yaw derivative gains (rad/s per rad/s)")
     chase_offset_m: Vec3 = Field(
@@ -391,6 +395,10 @@ class Detector(Model):
     max_upscale: float = Field(
         default=3.0, ge=1.0, le=8.0,
         description="enlarge the frame (or region) up to this much when the pad is below the window",
+    )
+    neighbors_upscale_power: NonNeg = Field(
+        default=1.0, le=3.0,
+        description="min_neighbors grows as upscale**power on enlarged frames (denser windows)",
     )
     polarity: Literal["as_trained", "inverted", "both"] = Field(
         default="as_trained",

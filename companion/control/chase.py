@@ -70,12 +70,16 @@ class ChaseOutput:
 class HoverChase:
     """The PID of eq. 38 with explicit time: ``step(inputs, t_s)``; ``reset()`` on a new station."""
 
-    def __init__(self, control: ControlGains, safety: Safety) -> None:
+    def __init__(self, control: ControlGains, safety: Safety, *, brake: bool = False) -> None:
+        """``brake``: the full safety limit on horizontal acceleration (an abort brakes as hard
+        as allowed); otherwise the chase's own, gentler limit."""
         self._kp = np.asarray(control.chase_kp, dtype=np.float64)
         self._kd = np.asarray(control.chase_kd, dtype=np.float64)
         self._ki = np.asarray(control.chase_ki, dtype=np.float64)
         self._i_limit = control.chase_integral_limit_m_s
-        self._a_h = safety.max_horizontal_accel_mps2
+        # the chase keeps the tilt small so that the pad stays in the fixed camera's view
+        self._a_h = safety.max_horizontal_accel_mps2 if brake else min(
+            safety.max_horizontal_accel_mps2, control.chase_max_accel_mps2)
         self._a_v = safety.max_vertical_accel_mps2
         self._integral = np.zeros(3)
         self._last_t_s: float | None = None

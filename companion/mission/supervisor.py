@@ -216,6 +216,7 @@ class Supervisor:
             SetpointKind.PVA if profile.autopilot.setpoint == "pva" else SetpointKind.ACCELERATION
         )
         self._chase = HoverChase(profile.control, profile.safety)
+        self._brake = HoverChase(profile.control, profile.safety, brake=True)  # aborting
         self._envelope_mps = min(
             profile.target.max_speed_mps,
             profile.safety.max_horizontal_speed_mps - self._cfg.envelope_margin_mps,
@@ -225,7 +226,10 @@ class Supervisor:
         self._entered_t_s: float | None = None
         self._yaw_hold_rad: float | None = None
         self._home_ned_m: FloatArray | None = None
-        self._hold_ned_m: FloatArray | None = None  # hover / search / abort-hold station
+        self._hold_ned_m: FloatArray | None = None  # hover / abort-hold station
+        self._search_ned_m: FloatArray | None = None  # the search's moving station
+        self._search_vel_ned_mps: FloatArray = np.zeros(3)
+        self._search_t0_s = 0.0
         self._abort_z_m: float | None = None
         self._land_pending = False
         self._track_established = False  # confident once since entering tracking
@@ -333,6 +337,13 @@ class Supervisor:
             self._land_pending = False
         if to is State.TRACKING and came_from not in TRACKED:
             self._track_established = False
+        if to is State.TRACKING and vehicle is not None:
+            # the search keeps the horizontal motion the vehicle had (a vehicle that was
+            # following the platform keeps following it, instead of braking and tilting the
+            # camera away from the pad)
+            self._search_ned_m = vehicle.pos_ned_m.astype(np.float64).copy()
+            self._search_vel_ned_mps = _flat(vehicle.vel_ned_mps)
+            self._search_t0_s = t_s
         if to is State.ARMED and vehicle is not None:
             self._home_ned_m = vehicle.pos_ned_m.astype(np.float64).copy()
             self._ground_z = float(vehicle.pos_ned_m[2])
@@ -558,6 +569,9 @@ class Supervisor:
         if state is State.TRACKING and phase is TrackingPhase.CHASE and pad is not None:
             station = pad_station(pad.pos_ned_m, pad.heading_rad, self.profile.control.chase_offset_m)
             return station, _flat(pad.vel_ned_mps), (state, "chase")
+        if state is State.TRACKING and self._search_ned_m is not None:
+            station = self._search_ned_m + self._search_vel_ned_mps * (t_s - self._search_t0_s)
+            return station, self._search_vel_ned_mps, (state, "search")
         hold = self._hold_ned_m if self._hold_ned_m is not None else vehicle.pos_ned_m
         return np.asarray(hold, dtype=np.float64), zero, (state, "hold")
 
@@ -570,10 +584,11 @@ class Supervisor:
         t_s: float,
         yaw: float,
     ) -> Setpoint:
+        loop = self._brake if self.state is State.ABORTING else self._chase
         if key != self._chase_key:
-            self._chase.reset()
+            loop.reset()
             self._chase_key = key
-        out = self._chase.step(
+        out = loop.step(
             ChaseInputs(station, station_vel, vehicle.pos_ned_m, vehicle.vel_ned_mps), t_s
         )
         if self._kind is SetpointKind.PVA:  # the autopilot's position loop closes the gap

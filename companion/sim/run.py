@@ -32,6 +32,7 @@ from companion.profile import Profile, load_named_profile
 from companion.record.log import NAN3, FlightLog, PlanRecord
 from companion.record.recorder import FlightRecorder
 from companion.sim.contact import ContactOutcome
+from companion.sim.platform import Platform
 from companion.sim.render import RenderOptions
 from companion.sim.result import (
     Outcome,
@@ -65,13 +66,23 @@ class RunOutput:
 
 
 def world_config(scenario: Scenario, profile: Profile, sensors: SensorConfig) -> WorldConfig:
-    """The world a scenario describes: the vehicle placed relative to the pad at t = 0."""
+    """The world a scenario describes: the vehicle placed relative to the pad at t = 0.
+
+    A ``hover`` start holds station relative to the platform: it moves with the platform's
+    initial velocity, as a vehicle that has been following it would.
+    """
     start = scenario.platform.start_ned_m
     rel = scenario.vehicle.start_relative_ned_m
     pad_down = -profile.pad.platform_height_m
     ground = scenario.vehicle.start == "ground"
+    vel = (0.0, 0.0, 0.0)
+    if not ground:
+        v0 = Platform(scenario.platform, profile.pad.platform_height_m,
+                      np.random.default_rng(0)).state(0.0).vel_ned_mps
+        vel = (float(v0[0]), float(v0[1]), 0.0)
     init = VehicleInit(
         pos_ned_m=(start[0] + rel[0], start[1] + rel[1], 0.0 if ground else pad_down + rel[2]),
+        vel_ned_mps=vel,
         yaw_deg=scenario.vehicle.yaw_deg,
         resting=ground,
         armed=not ground,
