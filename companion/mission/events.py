@@ -112,7 +112,6 @@ class Refusal(Enum):
     ALREADY_DOING_IT = "already_doing_it"
     LANDING_COMMITTED = "landing_committed"  # final: the latched plan is flown to the end
     MOTORS_CUT = "motors_cut"
-    NOTHING_TO_ABORT = "nothing_to_abort"
     LINK_DOWN = "link_down"
     CAMERA_DOWN = "camera_down"
     TELEMETRY_INVALID = "telemetry_invalid"
@@ -203,11 +202,9 @@ def command_decision(state: State, command: Command, c: Conditions) -> CommandDe
             return _go(State.ABORTING, Reason.OPERATOR_ABORT)
         if state is State.ARMED:
             return _go(State.IDLE, Reason.OPERATOR_ABORT)  # disarm on the ground
-        if state in (State.ABORTING, State.ABORT_HOLD):
-            return CommandDecision(True)  # already aborting: accepted, nothing to change
-        if state is State.TOUCHDOWN:
-            return _refuse(Refusal.MOTORS_CUT)
-        return _refuse(Refusal.NOTHING_TO_ABORT)  # idle, landed
+        # always accepted and idempotent: already aborting, or on the ground (idle, touchdown,
+        # landed) where the motors are off or being cut: nothing to change
+        return CommandDecision(True)
 
     if command is Command.ARM:
         if state in (State.IDLE, State.LANDED):
