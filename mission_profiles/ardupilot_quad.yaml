@@ -30,10 +30,10 @@ target:
   speed_known: false
   max_speed_mps: 20.0
 tracker:
-  model: estimated_speed
+  model: turn_rate
 planner:
   constraints:
-    max_descent_mps: 1.0
+    max_descent_mps: 0.6
 control:
   chase_kp: [1.2, 1.2, 1.5]
   chase_kd: [1.8, 1.8, 2.0]
