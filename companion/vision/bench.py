@@ -1,0 +1,288 @@
+"""Detector figures: speed (``companion bench detector``) and accuracy on held-out sets.
+
+- :func:`bench_detector`: gated (eq. 1 size gate, with and without a region around the pad)
+  and ungated (full search) detection on rendered 640×480 frames, one core
+  (``cv2.setNumThreads(1)``), median frames per second.
+- ``python3 -m companion.vision.bench rendered``: recall, false positives per frame and centre
+  error on frames of ``companion.sim.render`` (never used for training: the trainer synthesises
+  its own positives), 0.5–15 m above the pad (log-uniform), tilt up to 30°, with clutter.
+- ``python3 -m companion.vision.bench real``: the same figures on the real photographs in
+  ``../shared/data/helipad_real`` (never trained on).
+
+A candidate matches the pad when its centre is within a quarter of the pad's size of the true
+centre and its size within a factor 2 of the true size; every other candidate is a false
+positive. The centre error is that of the best-scored matching candidate.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import itertools
+import json
+import math
+import statistics
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import cv2
+import numpy as np
+from numpy.typing import NDArray
+
+from companion.geometry import PinholeCamera, euler_to_rot, ground_point_of_pixel
+from companion.messages import Candidate
+from companion.profile import Profile, load_named_profile
+from companion.vision.detect import CascadeDetector
+
+Gray = NDArray[np.uint8]
+
+REAL_DATA = Path(__file__).resolve().parents[2].parent / "shared" / "data" / "helipad_real"
+
+
+@dataclass(frozen=True)
+class Frame:
+    image: Gray
+    height_m: float  # camera above the pad plane
+    u_px: float
+    v_px: float
+    size_px: float  # apparent pad diameter (major axis), pixels
+    tilt_deg: float
+
+
+def render_frames(profile: Profile, count: int, seed: int, heights_m: tuple[float, float] = (0.5, 15.0),
+                  max_tilt_deg: float = 30.0, clutter: bool = True) -> list[Frame]:
+    """Frames of the simulator's renderer with the pad somewhere in view (fully inside)."""
+    from companion.sim.render import Renderer, RenderOptions
+
+    rng = np.random.default_rng(seed)
+    cam = PinholeCamera.from_config(profile.camera)
+    pad = profile.pad
+    frames: list[Frame] = []
+    per_scene = 50
+    textures = ("grass", "gravel", "brick", "asphalt", "flat")
+    while len(frames) < count:
+        opts = RenderOptions(
+            ground_texture=textures[int(rng.integers(len(textures)))],
+            ground_gray=int(rng.integers(60, 180)),
+            platform_gray=int(rng.integers(40, 160)),
+            distractors=int(rng.integers(40, 200)) if clutter else 0,
+            distractor_radius_m=8.0,
+            distractor_size_m=(0.05, 0.6),
+            light_gain=float(rng.uniform(0.6, 1.3)),
+            light_offset_dn=float(rng.uniform(-20, 20)),
+            gradient_strength=float(rng.uniform(0.0, 0.4)),
+            noise_std_dn=float(rng.uniform(1.0, 5.0)),
+            motion_blur=False,
+            jpeg_quality=int(rng.integers(50, 95)) if rng.random() < 0.5 else None,
+        )
+        ren = Renderer(cam, pad, opts, rng)
+        made = 0
+        while made < per_scene and len(frames) < count:
+            h = math.exp(rng.uniform(math.log(heights_m[0]), math.log(heights_m[1])))
+            tilt = math.radians(max_tilt_deg) * math.sqrt(rng.uniform())
+            az = rng.uniform(0, 2 * math.pi)
+            R_wb = euler_to_rot(tilt * math.cos(az), tilt * math.sin(az), rng.uniform(-math.pi, math.pi))
+            top_down = -pad.platform_height_m
+            veh = np.array([rng.uniform(-3, 3), rng.uniform(-3, 3), top_down - h])
+            # a pixel for the pad centre, then the platform under it
+            a = cam.fx * pad.size_m / h
+            margin = 0.75 * a + 2
+            if 2 * margin >= min(cam.width_px, cam.height_px):
+                continue
+            uv = np.array([rng.uniform(margin, cam.width_px - margin),
+                           rng.uniform(margin, cam.height_px - margin)])
+            p = ground_point_of_pixel(cam, uv, veh, R_wb, top_down)
+            if p is None:
+                continue
+            yaw = rng.uniform(-math.pi, math.pi)
+            img = ren.render(veh, R_wb, p, yaw)
+            # truth from the pad's circle as projected
+            t = np.linspace(0, 2 * math.pi, 64, endpoint=False)
+            ring = p + (pad.size_m / 2) * np.c_[np.cos(t), np.sin(t), np.zeros_like(t)]
+            pc = cam.world_to_cam(np.vstack([p, ring]), veh, R_wb)
+            if np.any(pc[:, 2] <= 0):
+                continue
+            px = cam.project(pc)
+            if not np.all(cam.in_image(px[1:], 1.0)):
+                continue
+            size = float(np.max(px[1:].max(axis=0) - px[1:].min(axis=0)))
+            frames.append(Frame(img, h, float(px[0, 0]), float(px[0, 1]), size, math.degrees(tilt)))
+            made += 1
+    return frames
+
+
+@dataclass(frozen=True)
+class FrameScore:
+    found: bool
+    false_positives: int
+    centre_error_px: float | None
+
+
+def score_frame(cands: tuple[Candidate, ...], u: float, v: float, size_px: float) -> FrameScore:
+    def matches(c: Candidate) -> bool:
+        d = math.hypot(c.u_px - u, c.v_px - v)
+        s = max(c.width_px, c.height_px)
+        return d <= 0.25 * size_px and 0.5 <= s / size_px <= 2.0
+
+    ok = [c for c in cands if matches(c)]
+    err = math.hypot(ok[0].u_px - u, ok[0].v_px - v) if ok else None
+    return FrameScore(bool(ok), len(cands) - len(ok), err)
+
+
+@dataclass(frozen=True)
+class Summary:
+    frames: int
+    recall: float
+    false_positives_per_frame: float
+    median_centre_error_px: float | None
+    p90_centre_error_px: float | None
+
+
+def summarise(scores: list[FrameScore]) -> Summary:
+    errs = sorted(s.centre_error_px for s in scores if s.centre_error_px is not None)
+    return Summary(
+        frames=len(scores),
+        recall=sum(s.found for s in scores) / max(1, len(scores)),
+        false_positives_per_frame=sum(s.false_positives for s in scores) / max(1, len(scores)),
+        median_centre_error_px=statistics.median(errs) if errs else None,
+        p90_centre_error_px=errs[int(0.9 * (len(errs) - 1))] if errs else None,
+    )
+
+
+def evaluate_rendered(profile: Profile, count: int, seed: int, cascade: str | None,
+                      gated: bool = True) -> dict[str, object]:
+    cam = PinholeCamera.from_config(profile.camera)
+    det = CascadeDetector(cam, profile.pad.size_m, profile.detector, cascade)
+    frames = render_frames(profile, count, seed)
+    scores = []
+    bins: dict[str, list[FrameScore]] = {}
+    edges = (0.5, 1.0, 2.0, 4.0, 8.0, 15.0)
+    for i, f in enumerate(frames):
+        d = det.detect(f.image, 0.0, i, f.height_m if gated else None)
+        s = score_frame(d.candidates, f.u_px, f.v_px, f.size_px)
+        scores.append(s)
+        for lo, hi in itertools.pairwise(edges):
+            if lo <= f.height_m < hi or (hi == edges[-1] and f.height_m == hi):
+                bins.setdefault(f"{lo:g}-{hi:g} m", []).append(s)
+    return {
+        "profile": profile.name, "seed": seed, "gated": gated,
+        "overall": asdict(summarise(scores)),
+        "by_height": {k: asdict(summarise(v)) for k, v in bins.items()},
+    }
+
+
+def evaluate_real(profile: Profile, cascade: str | None, polarity: str,
+                  data: Path = REAL_DATA, x_scale: float = 1.0) -> dict[str, object]:
+    """Full search (no height is known) on the real photographs; optional horizontal stretch."""
+    labels: dict[str, list[tuple[float, float, float, float]]] = {}
+    with open(data / "labels.csv", newline="") as fh:
+        for row in csv.DictReader(fh):
+            labels.setdefault(row["file"], []).append(
+                (float(row["cx"]), float(row["cy"]), float(row["w"]), float(row["h"])))
+    files = sorted(p.name for p in (data / "images").glob("*.jpg"))
+    cfg = profile.detector.model_copy(update={"polarity": polarity})
+    dets: dict[tuple[int, int], CascadeDetector] = {}
+    pos_scores: list[FrameScore] = []
+    neg_fp: list[int] = []
+    per_file = []
+    for name in files:
+        img = cv2.imread(str(data / "images" / name), cv2.IMREAD_GRAYSCALE)
+        assert img is not None, name
+        if x_scale != 1.0:
+            img = cv2.resize(img, None, fx=x_scale, fy=1.0, interpolation=cv2.INTER_AREA)
+        h, w = img.shape
+        if (w, h) not in dets:
+            cam = PinholeCamera(width_px=w, height_px=h, fx=500.0, fy=500.0, cx=(w - 1) / 2, cy=(h - 1) / 2)
+            dets[(w, h)] = CascadeDetector(cam, profile.pad.size_m, cfg, cascade)
+        cands = dets[(w, h)].detect(np.ascontiguousarray(img), 0.0).candidates
+        if name in labels:
+            cx, cy, bw, bh = labels[name][0]
+            s = score_frame(cands, cx * x_scale, cy, max(bw * x_scale, bh))
+            pos_scores.append(s)
+            per_file.append({"file": name, "found": s.found, "fp": s.false_positives,
+                             "pad_w_px": bw * x_scale, "pad_h_px": bh})
+        else:
+            neg_fp.append(len(cands))
+            per_file.append({"file": name, "found": None, "fp": len(cands)})
+    fps = [s.false_positives for s in pos_scores] + neg_fp
+    return {
+        "polarity": polarity, "x_scale": x_scale,
+        "positives": len(pos_scores), "negatives": len(neg_fp),
+        "recall": sum(s.found for s in pos_scores) / max(1, len(pos_scores)),
+        "false_positives_per_image": sum(fps) / max(1, len(fps)),
+        "median_centre_error_px": summarise(pos_scores).median_centre_error_px,
+        "per_file": per_file,
+    }
+
+
+def bench_detector(args: argparse.Namespace) -> dict[str, object]:
+    """Median frames/s of gated (eq. 1) and ungated search at the profile's camera, one core."""
+    cv2.setNumThreads(1)
+    profile = load_named_profile(args.profile)
+    cam = PinholeCamera.from_config(profile.camera)
+    det = CascadeDetector(cam, profile.pad.size_m, profile.detector)
+    frames = render_frames(profile, 20, seed=7, heights_m=(1.5, 3.0))
+    repeats = max(1, int(args.repeats))
+
+    def run(height: bool, roi: bool) -> tuple[float, float]:
+        times = []
+        found = 0
+        for i in range(repeats):
+            f = frames[i % len(frames)]
+            t0 = time.perf_counter()
+            d = det.detect(f.image, 0.0, i, f.height_m if height else None,
+                           (f.u_px + 3.0, f.v_px - 2.0) if roi else None)
+            times.append(time.perf_counter() - t0)
+            found += score_frame(d.candidates, f.u_px, f.v_px, f.size_px).found
+        return 1.0 / statistics.median(times), found / repeats
+
+    gated_fps, gated_recall = run(True, False)
+    roi_fps, roi_recall = run(True, True)
+    ungated_fps, ungated_recall = run(False, False)
+    return {
+        "frame": f"{cam.width_px}x{cam.height_px}",
+        "profile": profile.name,
+        "heights_m": "1.5-3.0",
+        "repeats": repeats,
+        "threads": cv2.getNumThreads(),
+        "gated_fps": round(gated_fps, 1),
+        "gated_roi_fps": round(roi_fps, 1),
+        "ungated_fps": round(ungated_fps, 1),
+        "gated_over_ungated": round(gated_fps / ungated_fps, 2),
+        "gated_recall": gated_recall,
+        "gated_roi_recall": roi_recall,
+        "ungated_recall": ungated_recall,
+    }
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="python3 -m companion.vision.bench")
+    sub = ap.add_subparsers(dest="what", required=True)
+    r = sub.add_parser("rendered")
+    r.add_argument("--profile", default="paper")
+    r.add_argument("--frames", type=int, default=2000)
+    r.add_argument("--seed", type=int, default=2026)
+    r.add_argument("--cascade", default=None)
+    r.add_argument("--ungated", action="store_true")
+    q = sub.add_parser("real")
+    q.add_argument("--profile", default="paper")
+    q.add_argument("--cascade", default=None)
+    q.add_argument("--polarity", default="inverted")
+    q.add_argument("--x-scale", type=float, default=1.0)
+    q.add_argument("--per-file", action="store_true")
+    args = ap.parse_args(argv)
+    cv2.setNumThreads(1)
+    profile = load_named_profile(args.profile)
+    if args.what == "rendered":
+        out = evaluate_rendered(profile, args.frames, args.seed, args.cascade, not args.ungated)
+    else:
+        out = evaluate_real(profile, args.cascade, args.polarity, x_scale=args.x_scale)
+        if not args.per_file:
+            out.pop("per_file")
+    print(json.dumps(out, indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

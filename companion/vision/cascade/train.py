@@ -1,0 +1,305 @@
+"""Train a Haar cascade for a pad image and write it as OpenCV cascade XML, with a report.
+
+``companion detector train [--pad-image P] [--out DIR] [--seed N] [--stages K] [--quick]``
+writes ``DIR/cascade.xml`` (loads in ``cv2.CascadeClassifier``), ``DIR/report.json`` and
+``DIR/report.md`` (per-stage hit and false-alarm rates). The same seed gives the same XML.
+
+Each stage: the positives that pass the cascade so far, negatives mined from pad-free images as
+the windows the cascade so far accepts (hard negatives, found with ``cv2.CascadeClassifier``
+itself, then checked with our own evaluator), a fresh random subset of the Haar feature pool,
+then Gentle AdaBoost to the stage's hit and false-alarm rates (:mod:`.boost`).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import tempfile
+import time
+from dataclasses import asdict, dataclass, replace
+from pathlib import Path
+
+import cv2
+import numpy as np
+from numpy.typing import NDArray
+
+from companion.vision.cascade.boost import train_stage
+from companion.vision.cascade.dataset import (
+    PositiveParams,
+    negative_images,
+    synth_positives,
+)
+from companion.vision.cascade.haar import (
+    WINDOW_PX,
+    Gray,
+    HaarFeature,
+    basic_features,
+    feature_values,
+    windows_evaluable,
+)
+from companion.vision.cascade.model import Cascade, Stage, Stump, TrainParams
+
+MIN_PAD_IMAGE_PX = 24
+MAX_MINING_UPSCALE = 3.0
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    stages: int = 20
+    positives: int = 4000
+    negatives: int = 3000
+    features_per_stage: int = 3000
+    min_hit_rate: float = 0.999
+    max_false_alarm: float = 0.5
+    max_weak_count: int = 120
+    clutter_images: int = 60
+    validation_positives: int = 1000
+    max_scanned_windows_per_stage: int = 250_000_000
+    min_acceptance: float = 1e-7  # stop when the cascade accepts fewer negative windows
+
+
+QUICK = TrainConfig(
+    stages=6, positives=500, negatives=500, features_per_stage=800, max_weak_count=25,
+    clutter_images=12, validation_positives=200, max_scanned_windows_per_stage=5_000_000,
+)
+
+
+@dataclass(frozen=True)
+class StageReport:
+    stage: int
+    weak_count: int
+    train_hit_rate: float
+    train_false_alarm: float
+    mined_acceptance: float  # fraction of scanned negative windows the previous stages passed
+    scanned_windows: int
+    validation_hit_rate: float  # cumulative, on held-out synthetic positives
+    opencv_disagreements: int  # mined windows cv2 passed but our evaluator did not
+    seconds: float
+
+
+@dataclass(frozen=True)
+class TrainResult:
+    cascade: Cascade
+    stages: tuple[StageReport, ...]
+    config: TrainConfig
+    seed: int
+    seconds: float
+    stop_reason: str
+
+
+def _cascade_classifier(cascade: Cascade, tmpdir: str) -> cv2.CascadeClassifier:
+    path = Path(tmpdir) / "partial.xml"
+    cascade.write(path)
+    cc = cv2.CascadeClassifier(str(path))
+    if cc.empty():
+        raise RuntimeError("OpenCV refused the cascade the trainer wrote (a bug)")
+    return cc
+
+
+def mine_negatives(
+    cascade: Cascade,
+    images: list[Gray],
+    count: int,
+    rng: np.random.Generator,
+    max_scanned: int,
+    tmpdir: str,
+) -> tuple[NDArray[np.uint8], float, int, int]:
+    """Windows of pad-free images the cascade accepts.
+
+    Returns (patches, acceptance = accepted / scanned windows, scanned, disagreements).
+
+    Each draw scales one image (INTER_LINEAR, as detectMultiScale does), and lets OpenCV scan it
+    at that one scale (minSize = maxSize = the window, step 2 px), from 2 windows across the image
+    up to enlarged 3× (as the detector enlarges small pads); up to count/40 accepted
+    windows per draw are kept, so the set spreads over many images and scales.
+    """
+    w = cascade.window_w
+    cc = _cascade_classifier(cascade, tmpdir) if cascade.stages else None
+    per_draw = max(4, count // 40)
+    found: list[NDArray[np.uint8]] = []
+    n_found = scanned = disagree = accepted = 0
+    while n_found < count and scanned < max_scanned:
+        src = images[int(rng.integers(len(images)))]
+        lo = np.log(2.0 * w / min(src.shape))
+        # up to 3× enlarged: the detector enlarges frames when the pad is below its window
+        f = float(np.exp(rng.uniform(lo, np.log(MAX_MINING_UPSCALE))))
+        img = cv2.resize(src, (max(2 * w, round(src.shape[1] * f)), max(2 * w, round(src.shape[0] * f))),
+                         interpolation=cv2.INTER_LINEAR)
+        if rng.random() < 0.5:
+            img = np.ascontiguousarray(img.T)
+        H, W = img.shape
+        scanned += ((W - w) // 2 + 1) * ((H - w) // 2 + 1)
+        if cc is None:
+            xs: NDArray[np.int64] = rng.integers(0, W - w + 1, size=per_draw)
+            ys = rng.integers(0, H - w + 1, size=per_draw)
+        else:
+            found_rects = cc.detectMultiScale(img, scaleFactor=1.1, minNeighbors=0,
+                                              minSize=(w, w), maxSize=(w, w))
+            if len(found_rects) == 0:
+                continue
+            rects = np.asarray(found_rects, dtype=np.int64).reshape(-1, 4)
+            accepted += len(rects)
+            rects = rects[np.lexsort((rects[:, 0], rects[:, 1]))]  # thread-order independent
+            pick = rng.permutation(len(rects))[:per_draw]
+            xs, ys = rects[pick, 0], rects[pick, 1]
+        patches: NDArray[np.uint8] = np.stack(
+            [img[y : y + w, x : x + w] for x, y in zip(xs, ys, strict=True)])
+        ok = cascade.passes(patches)
+        if cc is not None:
+            disagree += int(np.sum(~ok))
+        patches = patches[ok]
+        found.append(patches)
+        n_found += len(patches)
+    out = np.concatenate(found)[:count] if found else np.empty((0, w, w), np.uint8)
+    acceptance = accepted / max(scanned, 1) if cc is not None else 1.0
+    return out, acceptance, scanned, disagree
+
+
+def train_cascade(
+    art: Gray, config: TrainConfig, seed: int, log: bool = True,
+    positive_params: PositiveParams | None = None,
+) -> TrainResult:
+    """Train a cascade for the pad artwork; deterministic for a seed."""
+    positive_params = positive_params if positive_params is not None else PositiveParams()
+    t0 = time.perf_counter()
+    ss = np.random.SeedSequence(seed)
+    rng_pos, rng_val, rng_neg, rng_mine, rng_feat = (np.random.default_rng(s) for s in ss.spawn(5))
+    pool = basic_features(WINDOW_PX, WINDOW_PX)
+    neg_images = negative_images(rng_neg, config.clutter_images)
+    val = synth_positives(rng_val, art, config.validation_positives, positive_params)
+    pos_pool = synth_positives(rng_pos, art, int(config.positives * 1.1), positive_params)
+    cascade = Cascade(WINDOW_PX, WINDOW_PX, (), (), TrainParams(
+        config.min_hit_rate, config.max_false_alarm, config.max_weak_count))
+    feature_index: dict[int, int] = {}
+    reports: list[StageReport] = []
+    stop_reason = f"reached {config.stages} stages"
+    with tempfile.TemporaryDirectory() as tmpdir:
+        for s in range(config.stages):
+            ts = time.perf_counter()
+            pos = pos_pool[cascade.passes(pos_pool)]
+            while len(pos) < config.positives:
+                more = synth_positives(rng_pos, art, config.positives, positive_params)
+                pos_pool = np.concatenate([pos_pool, more])
+                pos = np.concatenate([pos, more[cascade.passes(more)]])
+            pos = pos[: config.positives]
+            neg, acceptance, scanned, disagree = mine_negatives(
+                cascade, neg_images, config.negatives, rng_mine,
+                config.max_scanned_windows_per_stage, tmpdir)
+            if len(neg) < config.negatives // 10 or (cascade.stages and acceptance < config.min_acceptance):
+                stop_reason = (f"stage {s}: only {len(neg)} negative windows pass in {scanned} "
+                               "scanned: the cascade rejects the negative set")
+                break
+            cols = np.sort(rng_feat.choice(len(pool), size=config.features_per_stage, replace=False))
+            feats = [pool[i] for i in cols]
+            fit = train_stage(
+                feature_values(pos, feats).astype(np.float32),
+                feature_values(neg, feats).astype(np.float32),
+                config.min_hit_rate, config.max_false_alarm, config.max_weak_count)
+            stumps = []
+            for st in fit.stumps:
+                gi = int(cols[st.feature])
+                if gi not in feature_index:
+                    feature_index[gi] = len(feature_index)
+                stumps.append(Stump(feature_index[gi], st.threshold,
+                                    float(np.float32(st.left)), float(np.float32(st.right))))
+            features = tuple(pool[g] for g in sorted(feature_index, key=feature_index.__getitem__))
+            cascade = cascade.with_stage(Stage(tuple(stumps), float(np.float32(fit.threshold))),
+                                         features)
+            rep = StageReport(
+                stage=s, weak_count=len(stumps), train_hit_rate=fit.hit_rate,
+                train_false_alarm=fit.false_alarm, mined_acceptance=acceptance,
+                scanned_windows=scanned, validation_hit_rate=float(np.mean(cascade.passes(val))),
+                opencv_disagreements=disagree, seconds=time.perf_counter() - ts)
+            reports.append(rep)
+            if log:
+                print(f"stage {s:2d}: {rep.weak_count:3d} stumps, hit {rep.train_hit_rate:.4f}, "
+                      f"FA {rep.train_false_alarm:.3f}, negatives accepted before "
+                      f"{rep.mined_acceptance:.2e} of {scanned} windows, held-out hit "
+                      f"{rep.validation_hit_rate:.4f}, {rep.seconds:.1f} s", flush=True)
+    return TrainResult(cascade, tuple(reports), config, seed, time.perf_counter() - t0, stop_reason)
+
+
+def write_report(result: TrainResult, out_dir: Path, pad_source: str) -> None:
+    rows = [asdict(r) for r in result.stages]
+    final_fa = float(np.prod([r.train_false_alarm for r in result.stages])) if rows else 1.0
+    last = result.stages[-1] if result.stages else None
+    report = {
+        "pad": pad_source,
+        "seed": result.seed,
+        "config": asdict(result.config),
+        "window_px": [result.cascade.window_w, result.cascade.window_h],
+        "stages": rows,
+        "stop_reason": result.stop_reason,
+        "training_seconds": result.seconds,
+        "features_used": len(result.cascade.features),
+        "product_of_stage_false_alarms": final_fa,
+        "held_out_hit_rate": last.validation_hit_rate if last else None,
+        "opencv_version": cv2.__version__,
+    }
+    (out_dir / "report.json").write_text(json.dumps(report, indent=2) + "\n", encoding="utf-8")
+    lines = [
+        "# Cascade training report",
+        "",
+        f"Pad: {pad_source}; seed {result.seed}; {len(result.stages)} stages, "
+        f"{len(result.cascade.features)} features; {result.seconds:.0f} s; stop: {result.stop_reason}.",
+        "",
+        "Rates per stage: hit and false alarm on the stage's own training windows; 'accepted "
+        "before' is the fraction of scanned pad-free windows that the earlier stages let through "
+        "(the cascade's false-alarm rate per window so far); 'held-out hit' is the whole cascade "
+        "so far on synthetic positives never trained on.",
+        "",
+        "| stage | stumps | hit | false alarm | accepted before | held-out hit | seconds |",
+        "| ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
+    ]
+    for r in result.stages:
+        lines.append(f"| {r.stage} | {r.weak_count} | {r.train_hit_rate:.4f} | "
+                     f"{r.train_false_alarm:.3f} | {r.mined_acceptance:.2e} | "
+                     f"{r.validation_hit_rate:.4f} | {r.seconds:.1f} |")
+    (out_dir / "report.md").write_text("\n".join(lines) + "\n", encoding="utf-8")
+
+
+def load_training_pad(path: str | None) -> tuple[Gray, str]:
+    """The artwork to train on; errors name the file."""
+    from companion.vision.pad import h_circle_pad, load_pad_image
+
+    if path is None:
+        return h_circle_pad(256), "default white H in a white ring on dark (h_circle_pad)"
+    img = cv2.imread(path, cv2.IMREAD_GRAYSCALE)
+    if img is None:
+        raise ValueError(f"{path}: cannot read the pad image")
+    if min(img.shape) < MIN_PAD_IMAGE_PX:
+        raise ValueError(f"{path}: pad image {img.shape[1]}x{img.shape[0]} px is too small to "
+                         f"train on ({MIN_PAD_IMAGE_PX} px at least)")
+    if float(img.std()) < 10.0:
+        raise ValueError(f"{path}: pad image has almost no contrast (std {img.std():.1f} grey levels)")
+    return load_pad_image(path, 256), path
+
+
+def train_command(args: argparse.Namespace) -> int:
+    try:
+        art, source = load_training_pad(args.pad_image)
+    except ValueError as e:
+        print(f"companion detector train: {e}", file=sys.stderr)
+        return 1
+    config = QUICK if args.quick else TrainConfig()
+    if args.stages is not None:
+        if args.stages < 1:
+            print("companion detector train: --stages must be at least 1", file=sys.stderr)
+            return 2
+        config = replace(config, stages=args.stages)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    result = train_cascade(art, config, args.seed)
+    if not result.stages:
+        print(f"companion detector train: no stage trained: {result.stop_reason}", file=sys.stderr)
+        return 1
+    result.cascade.write(out / "cascade.xml")
+    write_report(result, out, source)
+    print(f"wrote {out / 'cascade.xml'} ({len(result.stages)} stages, {result.seconds:.0f} s) "
+          f"and {out / 'report.md'}")
+    return 0
+
+
+__all__ = ["QUICK", "HaarFeature", "TrainConfig", "train_cascade", "train_command",
+           "windows_evaluable"]

@@ -1,0 +1,280 @@
+"""Pad detection: a size-gated Haar cascade search (eq. 1), and ``companion detect``.
+
+The paper limits the cascade's search to the pad size expected at the current height: eq. (1)
+as corrected, a = f_x·A/h and b = f_y·A/h pixels, searched from (a−k, b−k) to (a+k, b+k). Here
+k = ``size_margin_px`` + ``size_margin_fraction``·a, because a tilted camera or a height error
+changes the apparent size in proportion. Optionally only a region around the tracker's
+predicted pad position is searched; with no height, the whole frame at every scale.
+
+Up to ``max_candidates`` (20, as in the paper) candidates per frame are returned, false hits
+included, best first; the tracker chooses. A candidate's score is OpenCV's neighbour count (how
+many overlapping windows at nearby positions and scales accepted it).
+
+The cascade window holds the pad's circle at :data:`PAD_FILL` of its side, so a window of side
+s reports a pad of s·PAD_FILL pixels. When the expected pad is smaller than the cascade window,
+the frame (or region) is enlarged, up to ``max_upscale``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Protocol
+
+import cv2
+import numpy as np
+from numpy.typing import NDArray
+
+from companion.geometry import PinholeCamera, expected_pad_size_px
+from companion.messages import Candidate, Detections
+from companion.profile import Detector as DetectorConfig
+from companion.profile import Pad as PadConfig
+from companion.vision.cascade.dataset import PAD_FILL
+from companion.vision.cascade.model import read_cascade
+
+Gray = NDArray[np.uint8]
+
+SHIPPED_CASCADE = Path(__file__).resolve().parent.parent / "data" / "cascade" / "cascade.xml"
+
+
+def check_frame(frame: object, width_px: int, height_px: int) -> Gray:
+    """The frame as a uint8 H×W array, or ValueError: nothing is converted or resized."""
+    if not isinstance(frame, np.ndarray):
+        raise ValueError(f"frame must be a numpy array, got {type(frame).__name__}")
+    if frame.dtype != np.uint8:
+        raise ValueError(f"frame must be uint8 grayscale, got dtype {frame.dtype}")
+    if frame.shape != (height_px, width_px):
+        raise ValueError(
+            f"frame shape {frame.shape} does not match the camera: expected ({height_px}, {width_px})"
+        )
+    return frame
+
+
+def load_cascade_classifier(path: str | Path) -> tuple[cv2.CascadeClassifier, int]:
+    """OpenCV's classifier for a cascade XML and its window side; errors name the file."""
+    p = Path(path)
+    if not p.is_file():
+        raise ValueError(f"{p}: cascade file not found")
+    if p.stat().st_size == 0:
+        raise ValueError(f"{p}: cascade file is empty")
+    cascade = read_cascade(p)  # clear messages for malformed files
+    cc = cv2.CascadeClassifier(str(p))
+    if cc.empty():
+        raise ValueError(f"{p}: OpenCV cannot load this cascade")
+    if cascade.window_w != cascade.window_h:
+        raise ValueError(f"{p}: only square cascade windows are supported")
+    return cc, cascade.window_w
+
+
+@dataclass(frozen=True)
+class SearchWindow:
+    """What one search covers: a region of the frame and a range of window sides (pixels)."""
+
+    x0: int
+    y0: int
+    x1: int
+    y1: int
+    min_window_px: float | None
+    max_window_px: float | None
+
+
+def search_window(
+    camera: PinholeCamera,
+    pad_size_m: float,
+    cfg: DetectorConfig,
+    height_m: float | None,
+    predicted_px: tuple[float, float] | None = None,
+) -> SearchWindow:
+    """Eq. (1) gate: window sides for pads of (a−k, b−k)…(a+k, b+k), and the search region."""
+    x0, y0, x1, y1 = 0, 0, camera.width_px, camera.height_px
+    if height_m is None:
+        return SearchWindow(x0, y0, x1, y1, None, None)
+    if not (math.isfinite(height_m) and height_m > 0.0):
+        raise ValueError(f"height above the pad must be positive and finite, got {height_m}")
+    a, b = expected_pad_size_px(camera, pad_size_m, height_m)  # eq. (1), corrected
+    lo = min(a - cfg.size_margin_px - cfg.size_margin_fraction * a,
+             b - cfg.size_margin_px - cfg.size_margin_fraction * b)
+    hi = max(a + cfg.size_margin_px + cfg.size_margin_fraction * a,
+             b + cfg.size_margin_px + cfg.size_margin_fraction * b)
+    if predicted_px is not None:
+        u, v = predicted_px
+        if not (math.isfinite(u) and math.isfinite(v)):
+            raise ValueError(f"predicted pad position must be finite, got {predicted_px}")
+        half = cfg.roi_size_factor * max(a, b) + cfg.roi_margin_px
+        x0 = min(max(0, math.floor(u - half)), camera.width_px)
+        y0 = min(max(0, math.floor(v - half)), camera.height_px)
+        x1 = max(min(camera.width_px, math.ceil(u + half) + 1), x0)
+        y1 = max(min(camera.height_px, math.ceil(v + half) + 1), y0)
+    return SearchWindow(x0, y0, x1, y1, max(lo, 1.0) / PAD_FILL, hi / PAD_FILL)
+
+
+class CascadeDetector:
+    """Size-gated cascade search on frames of one camera. Pure: no clock, no state between frames."""
+
+    def __init__(
+        self,
+        camera: PinholeCamera,
+        pad_size_m: float,
+        config: DetectorConfig | None = None,
+        cascade_path: str | Path | None = None,
+    ) -> None:
+        if not (math.isfinite(pad_size_m) and pad_size_m > 0.0):
+            raise ValueError(f"pad size must be positive and finite, got {pad_size_m}")
+        self.camera = camera
+        self.pad_size_m = pad_size_m
+        self.config = config if config is not None else DetectorConfig()
+        path = cascade_path or self.config.cascade_path or SHIPPED_CASCADE
+        self.cascade_path = Path(path)
+        self._cc, self.window_px = load_cascade_classifier(self.cascade_path)
+
+    # --- detection -----------------------------------------------------------------------
+
+    def detect(
+        self,
+        frame: Gray,
+        t_s: float,
+        frame_id: int = 0,
+        height_m: float | None = None,
+        predicted_px: tuple[float, float] | None = None,
+    ) -> Detections:
+        """Candidates in one frame, best first, stamped with the frame's capture time ``t_s``."""
+        if not math.isfinite(t_s):
+            raise ValueError(f"frame time must be finite, got {t_s}")
+        check_frame(frame, self.camera.width_px, self.camera.height_px)
+        sw = search_window(self.camera, self.pad_size_m, self.config, height_m, predicted_px)
+        roi = frame[sw.y0 : sw.y1, sw.x0 : sw.x1]
+        empty = Detections(t_s=t_s, frame_id=frame_id, candidates=())
+        if sw.max_window_px is not None and sw.max_window_px < 2:
+            return empty
+        # a pad below the cascade window: enlarge the region (never shrink it)
+        scale = 1.0
+        if sw.min_window_px is not None and sw.min_window_px < self.window_px:
+            scale = min(self.config.max_upscale, self.window_px / sw.min_window_px)
+        if roi.size == 0 or min(roi.shape) * scale < self.window_px:
+            return empty
+        if scale > 1.0:
+            roi = np.asarray(cv2.resize(roi, None, fx=scale, fy=scale,
+                                        interpolation=cv2.INTER_LINEAR), dtype=np.uint8)
+        images: list[Gray] = []
+        if self.config.polarity in ("as_trained", "both"):
+            images.append(roi)
+        if self.config.polarity in ("inverted", "both"):
+            images.append(np.asarray(cv2.bitwise_not(roi), dtype=np.uint8))
+        # an enlarged frame is sampled more densely: a true pad collects more raw windows
+        min_neighbors = round(self.config.min_neighbors * scale**self.config.neighbors_upscale_power)
+        cands: list[Candidate] = []
+        for img in images:
+            kw: dict[str, tuple[int, int]] = {}
+            if sw.min_window_px is not None and sw.max_window_px is not None:
+                lo = max(self.window_px, math.floor(sw.min_window_px * scale))
+                hi = max(lo, math.ceil(sw.max_window_px * scale))
+                kw = {"minSize": (lo, lo), "maxSize": (hi, hi)}
+            rects, neighbours = self._cc.detectMultiScale2(  # type: ignore[call-overload]
+                img, scaleFactor=self.config.scale_factor, minNeighbors=min_neighbors, **kw
+            )
+            for (x, y, w, h), n in zip(np.asarray(rects).reshape(-1, 4), np.ravel(neighbours),
+                                       strict=True):
+                # (0, 0) is the centre of the top-left pixel: a w-wide box from x spans x … x+w−1
+                u = sw.x0 + (x + (w - 1) / 2.0 + 0.5) / scale - 0.5
+                v = sw.y0 + (y + (h - 1) / 2.0 + 0.5) / scale - 0.5
+                cands.append(Candidate(u_px=float(u), v_px=float(v),
+                                       width_px=float(w * PAD_FILL / scale),
+                                       height_px=float(h * PAD_FILL / scale),
+                                       score=float(n)))
+        cands.sort(key=lambda c: (-c.score, c.v_px, c.u_px))
+        return Detections(t_s=t_s, frame_id=frame_id,
+                          candidates=tuple(cands[: self.config.max_candidates]))
+
+
+class PadDetector(Protocol):
+    """What the tracker needs of a detector (cascade or fiducial)."""
+
+    def detect(
+        self,
+        frame: Gray,
+        t_s: float,
+        frame_id: int = 0,
+        height_m: float | None = None,
+        predicted_px: tuple[float, float] | None = None,
+    ) -> Detections: ...
+
+
+def make_detector(
+    camera: PinholeCamera, pad: PadConfig, config: DetectorConfig,
+    cascade_path: str | Path | None = None,
+) -> PadDetector:
+    """The detector a pad asks for: fiducial for ArUco/AprilTag pads, else the Haar cascade."""
+    if pad.pattern in ("aruco", "apriltag"):
+        from companion.vision.fiducial import FiducialDetector
+
+        return FiducialDetector(camera, pad.size_m, pad.fiducial_dictionary, pad.fiducial_id,
+                                config)
+    return CascadeDetector(camera, pad.size_m, config, cascade_path)
+
+
+# --- the command ---------------------------------------------------------------------------
+
+
+def _camera_for_image(profile_camera: PinholeCamera, width_px: int, height_px: int) -> PinholeCamera:
+    """A full search needs no intrinsics: the profile's camera, resized to the image."""
+    return PinholeCamera(width_px=width_px, height_px=height_px, fx=profile_camera.fx,
+                         fy=profile_camera.fy, cx=(width_px - 1) / 2.0, cy=(height_px - 1) / 2.0)
+
+
+def detect_command(args: argparse.Namespace) -> int:
+    """``companion detect IMAGE... [--height-m H] [--profile P] [--cascade XML] [--json]``.
+
+    With ``--height-m`` the images must have the profile camera's size (the gate needs its
+    intrinsics); without it any size is searched in full.
+    """
+    from companion.profile import load_named_profile
+
+    profile = load_named_profile(args.profile)
+    camera = PinholeCamera.from_config(profile.camera)
+    status = 0
+    detectors: dict[tuple[int, int], PadDetector] = {}
+    for i, path in enumerate(args.images):
+        image = cv2.imread(path, cv2.IMREAD_GRAYSCALE)
+        if image is None:
+            print(f"companion detect: {path}: cannot read the image", file=sys.stderr)
+            status = 1
+            continue
+        frame = np.asarray(image, dtype=np.uint8)
+        h, w = frame.shape
+        if args.height_m is not None and (w, h) != (camera.width_px, camera.height_px):
+            print(f"companion detect: {path}: image is {w}x{h} but the profile camera is "
+                  f"{camera.width_px}x{camera.height_px}: --height-m needs the camera's "
+                  "intrinsics", file=sys.stderr)
+            status = 1
+            continue
+        if (w, h) not in detectors:
+            cam = camera if (w, h) == (camera.width_px, camera.height_px) else \
+                _camera_for_image(camera, w, h)
+            try:
+                detectors[(w, h)] = make_detector(cam, profile.pad, profile.detector, args.cascade)
+            except ValueError as e:  # the cascade file: no image can be searched
+                print(f"companion detect: {e}", file=sys.stderr)
+                return 1
+        try:
+            result = detectors[(w, h)].detect(frame, 0.0, i, args.height_m)
+        except ValueError as e:
+            print(f"companion detect: {path}: {e}", file=sys.stderr)
+            status = 1
+            continue
+        cands = [
+            {"u": round(c.u_px, 2), "v": round(c.v_px, 2), "width": round(c.width_px, 2),
+             "height": round(c.height_px, 2), "score": c.score}
+            | ({"heading_rad": round(c.heading_rad, 4)} if c.heading_rad is not None else {})
+            for c in result.candidates
+        ]
+        if args.json:
+            print(json.dumps({"file": path, "candidates": cands}))
+        else:
+            print(f"{path}: {len(cands)} candidate(s)")
+            for c in cands:
+                print("  " + "  ".join(f"{k} {v}" for k, v in c.items()))
+    return status
