@@ -8,7 +8,7 @@ import argparse
 import math
 import sys
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import matplotlib
 
@@ -51,32 +51,40 @@ def summary_figure(log: FlightLog, path: str | Path, *, max_plans: int = 25) -> 
     axes[3].plot(t, dy, color="tab:blue", label="vehicle Δy across the pad's heading")
     if log.side_band_m is not None:
         b = log.side_band_m
-        for ax_i, centre in ((3, np.zeros_like(t)),):
-            ax = axes[ax_i]
-            lo, hi = ax.get_ylim()
-            top = max(hi, centre.max() + 2 * b)
-            bottom = min(lo, centre.min() - 2 * b)
-            ax.fill_between(t, centre + b, top, color="tab:red", alpha=0.12, label="penalised (eq. 51–52)")
-            ax.fill_between(t, bottom, centre - b, color="tab:red", alpha=0.12)
-            ax.set_ylim(bottom, top)
+        _shade_outside(axes[3], t, np.zeros_like(t), b, label="penalised (eq. 51–52)")
         # the band on the east plot too, for a pad heading north (the paper's Fig. 7(a))
         if np.allclose(np.sin(a["pad_true_yaw_rad"]), 0.0, atol=1e-3):
-            pe = a["pad_true_ned_m"][:, 1]
-            lo, hi = axes[1].get_ylim()
-            axes[1].fill_between(t, pe + b, hi, color="tab:red", alpha=0.12)
-            axes[1].fill_between(t, lo, pe - b, color="tab:red", alpha=0.12)
-            axes[1].set_ylim(lo, hi)
+            _shade_outside(axes[1], t, a["pad_true_ned_m"][:, 1], b)
     axes[3].set_ylabel("Δy [m]")
     axes[3].set_xlabel("time [s]")
     axes[3].grid(True, alpha=0.3)
-    for tr_t, _frm, to, _reason in log.transitions:
+    _mark_transitions(axes, log.transitions)
+    axes[0].legend(fontsize=7, loc="best")
+    axes[3].legend(fontsize=7, loc="best")
+    fig.suptitle(f"{log.scenario}: vehicle, pad and DDP plans")
+    return _save(fig, path)
+
+
+def _shade_outside(ax: Any, t: np.ndarray, centre: np.ndarray, half_width: float,
+                   label: str | None = None) -> None:
+    """Shade what lies farther than ``half_width`` from ``centre`` (the penalised side band)."""
+    lo, hi = ax.get_ylim()
+    top, bottom = max(hi, float(centre.max()) + 2 * half_width), min(lo, float(centre.min()) - 2 * half_width)
+    ax.fill_between(t, centre + half_width, top, color="tab:red", alpha=0.12, label=label)
+    ax.fill_between(t, bottom, centre - half_width, color="tab:red", alpha=0.12)
+    ax.set_ylim(bottom, top)
+
+
+def _mark_transitions(axes: Any, transitions: list[tuple[float, str, str, str]]) -> None:
+    """A grey line at every supervisor transition, named on the top axes."""
+    for tr_t, _frm, to, _reason in transitions:
         for ax in axes:
             ax.axvline(tr_t, color="gray", lw=0.5, alpha=0.5)
         axes[0].annotate(to, (tr_t, 1.0), xycoords=("data", "axes fraction"), fontsize=6,
                          rotation=90, va="top", ha="right", color="gray")
-    axes[0].legend(fontsize=7, loc="best")
-    axes[3].legend(fontsize=7, loc="best")
-    fig.suptitle(f"{log.scenario}: vehicle, pad and DDP plans")
+
+
+def _save(fig: Any, path: str | Path) -> Path:
     fig.tight_layout()
     out = Path(path)
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -128,20 +136,11 @@ def tracking_figure(series: TrackingSeries, path: str | Path, *, title: str = ""
     ax.set_xlabel("time [s]")
     for ax in axes:
         ax.grid(True, alpha=0.3)
-        for tr_t, _frm, _to, _reason in transitions or ():
-            ax.axvline(tr_t, color="gray", lw=0.5, alpha=0.5)
-    for tr_t, _frm, to, _reason in transitions or ():
-        axes[0].annotate(to, (tr_t, 1.0), xycoords=("data", "axes fraction"), fontsize=6,
-                         rotation=90, va="top", ha="right", color="gray")
+    _mark_transitions(axes, transitions or [])
     for ax in axes[:4]:
         ax.legend(fontsize=7, loc="best")
     fig.suptitle(f"{title}: the tracked pad" if title else "the tracked pad")
-    fig.tight_layout()
-    out = Path(path)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
-    return out
+    return _save(fig, path)
 
 
 def plot_command(args: argparse.Namespace) -> int:
