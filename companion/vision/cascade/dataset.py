@@ -131,8 +131,9 @@ class PositiveParams:
     occlusion_probability: float = 0.25
     jpeg_probability: float = 0.4
     disc_probability: float = 0.3  # pad cut out as a disc instead of its square
-    # a pad seen at 7-16 px that the detector enlarges to its window (detect.py's max_upscale)
-    low_resolution_probability: float = 0.25
+    # a pad seen at 7-16 px that the detector enlarges to its window (detect.py's max_upscale);
+    # off in the shipped run: it found more far pads but let more clutter through (docs)
+    low_resolution_probability: float = 0.0
     low_resolution_px: tuple[float, float] = (7.0, 16.0)
 
 
@@ -224,7 +225,7 @@ def synth_positive(
     if rng.random() < params.jpeg_probability:
         img = _jpeg(rng, img)
     out = cv2.resize(img, (window_px, window_px), interpolation=cv2.INTER_AREA)
-    if rng.random() < params.low_resolution_probability:
+    if params.low_resolution_probability > 0.0 and rng.random() < params.low_resolution_probability:
         side = round(rng.uniform(*params.low_resolution_px) / PAD_FILL)
         small = cv2.resize(out, (side, side), interpolation=cv2.INTER_AREA).astype(np.float64)
         small += rng.normal(0.0, rng.uniform(0.0, params.max_noise_sigma), size=small.shape)

@@ -41,7 +41,7 @@ from companion.vision.cascade.haar import (
 from companion.vision.cascade.model import Cascade, Stage, Stump, TrainParams
 
 MIN_PAD_IMAGE_PX = 24
-MAX_MINING_UPSCALE = 3.0
+MAX_MINING_UPSCALE = 1.3  # 3.0 tried with low-resolution positives: more false hits (docs)
 
 
 @dataclass(frozen=True)
@@ -111,7 +111,7 @@ def mine_negatives(
 
     Each draw scales one image (INTER_LINEAR, as detectMultiScale does), and lets OpenCV scan it
     at that one scale (minSize = maxSize = the window, step 2 px), from 2 windows across the image
-    up to enlarged 3× (as the detector enlarges small pads); up to count/40 accepted
+    up to enlarged 1.3×; up to count/40 accepted
     windows per draw are kept, so the set spreads over many images and scales.
     """
     w = cascade.window_w
@@ -122,7 +122,6 @@ def mine_negatives(
     while n_found < count and scanned < max_scanned:
         src = images[int(rng.integers(len(images)))]
         lo = np.log(2.0 * w / min(src.shape))
-        # up to 3× enlarged: the detector enlarges frames when the pad is below its window
         f = float(np.exp(rng.uniform(lo, np.log(MAX_MINING_UPSCALE))))
         img = cv2.resize(src, (max(2 * w, round(src.shape[1] * f)), max(2 * w, round(src.shape[0] * f))),
                          interpolation=cv2.INTER_LINEAR)
