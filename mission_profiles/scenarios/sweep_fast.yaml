@@ -18,8 +18,8 @@ sweep:
       reverse_turn: spot
     vehicle:
       start: hover
-      start_relative_ned_m: [-2.0, 0.0, -4.0]
-      chase_offset_m: [-2.0, 0.0, -4.0]   # 2 m at 4 m depth stays in view in any direction
+      start_relative_ned_m: [-1.0, 0.0, -4.0]
+      chase_offset_m: [-1.0, 0.0, -4.0]   # the pad 95 px from the image centre: lag stays in view
       yaw_deg: 90.0
     constraints:
       side_band_m: null
