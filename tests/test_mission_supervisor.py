@@ -86,7 +86,9 @@ def plan(t: float, ok: bool = True, latched: bool = False, n: int = 100, horizon
     """A planner output made at ``t`` whose plan starts at ``t``."""
     times = np.linspace(0.0, horizon_s, n + 1)
     states = np.zeros((6, n + 1))
-    states[:3] = (pad_at(t) + OFFSET)[:, None]
+    # the station moving with the pad: a vehicle on it has nothing for the plan's loop to correct
+    states[:3] = (pad_at(t) + OFFSET)[:, None] + PAD_V[:, None] * times[None, :]
+    states[3:] = PAD_V[:, None]
     controls = np.tile(np.array(accel)[:, None], (1, n))
     return FakePlannerOutput(t, ok, latched, t, FakePlan(times, states, controls))
 
@@ -471,7 +473,8 @@ def test_final_flies_the_latched_plan_not_the_new_ones() -> None:
     rig = drive(S.FINAL)
     out = rig.step(replace(quiet(S.FINAL, rig.t), plan=plan(rig.t, accel=(3.0, 3.0, 1.0))))
     assert out.setpoint is not None and not out.run_planner
-    assert out.setpoint.accel_ned_mps2 == pytest.approx([0.1, 0.0, 0.2])
+    # the latched plan's acceleration, with the small correction of its position loop
+    assert out.setpoint.accel_ned_mps2 == pytest.approx([0.1, 0.0, 0.2], abs=0.01)
 
 
 def test_approach_flies_the_plan_sampled_at_the_current_time() -> None:
@@ -485,7 +488,9 @@ def test_approach_flies_the_plan_sampled_at_the_current_time() -> None:
     for _ in range(4):  # a planner output each step, the plan made at the first
         out = rig.step(replace(quiet(S.APPROACH, rig.t), plan=replace(p, t_s=rig.t + 0.01)))
     assert out is not None and out.setpoint is not None
-    assert out.setpoint.accel_ned_mps2 == pytest.approx([1.0, -1.0, 0.5])
+    # the plan's control of the current step (plus its position loop's correction of the one
+    # step, 3 mm, by which this fixture's plan leads the vehicle)
+    assert out.setpoint.accel_ned_mps2 == pytest.approx([1.0, -1.0, 0.5], abs=0.01)
 
 
 def test_approach_without_plans_fails() -> None:

@@ -230,6 +230,7 @@ class Supervisor:
         self._search_ned_m: FloatArray | None = None  # the search's moving station
         self._search_vel_ned_mps: FloatArray = np.zeros(3)
         self._search_t0_s = 0.0
+        self._latch_pad: tuple[FloatArray, FloatArray, float] | None = None  # pad at the latch
         self._abort_z_m: float | None = None
         self._land_pending = False
         self._track_established = False  # confident once since entering tracking
@@ -361,6 +362,9 @@ class Supervisor:
             self._approach_plan = None
         if to is State.FINAL:
             self._latched = self._fresh_latched
+            pad = self._pad_now(t_s)
+            self._latch_pad = None if pad is None else (
+                pad.pos_ned_m.copy(), _flat(pad.vel_ned_mps), t_s)
         elif to is not State.TOUCHDOWN:
             self._latched = None
 
@@ -532,7 +536,7 @@ class Supervisor:
         if state in (State.APPROACH, State.FINAL):
             plan = self._latched if state is State.FINAL else self._approach_plan
             if plan is not None:
-                raw = _sample_plan(plan, t_s, self._kind, yaw)
+                raw = self._follow_plan(plan, vehicle, t_s, yaw)
         if raw is None:
             station, station_vel, key = self._station(vehicle, t_s, phase)
             raw = self._chase_setpoint(station, station_vel, key, vehicle, t_s, yaw)
@@ -545,6 +549,35 @@ class Supervisor:
             ground_down_m=self._ground_z,
         )
         return clamped.setpoint, clamped.flags, phase
+
+    def _follow_plan(self, plan: PlannerOutputLike, vehicle: VehicleState, t_s: float,
+                     yaw: float) -> Setpoint | None:
+        """The plan's setpoint at ``t_s``, following it in closed loop.
+
+        The plan is relative to where the pad was predicted when it was solved. In final (the
+        latched plan, flown for up to its whole horizon) the plan is shifted by how far the
+        tracker's pad has moved from that prediction since, so a pad that drifts from its
+        constant-velocity prediction is still met. With acceleration setpoints the companion
+        closes the position loop on the plan itself (``control.pva_kp``/``pva_kd``, as an
+        autopilot does for a PVA setpoint): the plan's acceleration alone, flown open loop
+        through the vehicle's attitude lag and drag, lands behind a moving pad.
+        """
+        sp = _sample_plan(plan, t_s, SetpointKind.PVA, yaw)
+        if sp is None or sp.pos_ned_m is None or sp.vel_ned_mps is None:
+            return None
+        pos, vel = sp.pos_ned_m, sp.vel_ned_mps
+        pad = self._pad_now(t_s)
+        if self.state is State.FINAL and pad is not None and self._latch_pad is not None:
+            p0, v0, t0 = self._latch_pad
+            shift = pad.pos_ned_m - (p0 + v0 * (t_s - t0))
+            pos = pos + np.array([shift[0], shift[1], 0.0])
+            vel = vel + _flat(pad.vel_ned_mps - v0)
+        if self._kind is SetpointKind.PVA:
+            return Setpoint(t_s, SetpointKind.PVA, sp.accel_ned_mps2, yaw, pos, vel)
+        c = self.profile.control
+        accel = (sp.accel_ned_mps2 + np.asarray(c.pva_kp) * (pos - vehicle.pos_ned_m)
+                 + np.asarray(c.pva_kd) * (vel - vehicle.vel_ned_mps))
+        return Setpoint(t_s, SetpointKind.ACCELERATION, accel, yaw)
 
     def _station(
         self, vehicle: VehicleState, t_s: float, phase: TrackingPhase | None
