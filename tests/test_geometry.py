@@ -40,7 +40,9 @@ def test_euler_quaternion_matrix_round_trip(roll: float, pitch: float, yaw: floa
     np.testing.assert_allclose(quat_to_rot(rot_to_quat(R)), R, atol=1e-12)
     r2, p2, y2 = rot_to_euler(R)
     np.testing.assert_allclose(euler_to_rot(r2, p2, y2), R, atol=1e-9)
-    np.testing.assert_allclose(quat_to_euler(q), (r2, p2, y2), atol=1e-9)
+    # the same angles up to whole turns (yaw = π and −π are one heading)
+    diff = [wrap_angle(a - b) for a, b in zip(quat_to_euler(q), (r2, p2, y2), strict=True)]
+    np.testing.assert_allclose(diff, 0.0, atol=1e-9)
 
 
 @given(angles, pitches, angles, angles, pitches, angles)
