@@ -41,6 +41,7 @@ from companion.tracking.ekf import (
     position_std_m,
     predict_pixel,
 )
+from companion.tracking.kernel import EKFKernel, Gate, load_kernel
 from companion.tracking.models import IPSI, IV, IW, IX, IY, MotionModel
 from companion.tracking.pose_history import FramePose, PoseError, PoseHistory
 
@@ -161,11 +162,14 @@ class _Track:
     n_updates: int = 0
     cached_prior: tuple[float, FloatArray, FloatArray] | None = None  # (t, x⁻, P⁻)
 
-    def prior(self, t_s: float) -> tuple[FloatArray, FloatArray]:
+    def prior(self, t_s: float, kernel: EKFKernel | None) -> tuple[FloatArray, FloatArray]:
         c = self.cached_prior
         if c is not None and c[0] == t_s:
             return c[1], c[2]
-        return self.ekf.prior(t_s)
+        dt = t_s - self.ekf.t_s
+        if kernel is None or dt == 0.0:  # the reference returns the filter's own arrays at dt = 0
+            return self.ekf.prior(t_s)
+        return kernel.prior(self.ekf.x, self.ekf.P, dt)
 
 
 @dataclass(frozen=True)
@@ -180,13 +184,18 @@ class _Innovation:
 class EKFBank:
     """Bank of target EKFs fed with detections and vehicle poses; a pure core (time is passed)."""
 
-    def __init__(self, profile: Profile) -> None:
+    def __init__(self, profile: Profile, *, compiled: bool = True) -> None:
+        """``compiled=False`` runs the numpy reference instead of the C kernel (``kernel.py``;
+        the reference also runs when the kernel cannot be built here)."""
         self.profile = profile
         self.cfg = profile.tracker
         self.camera = PinholeCamera.from_config(profile.camera)
         self.model = motion_model(profile)
         self.pad_down_m = -profile.pad.platform_height_m
         self.R = np.eye(2) * self.cfg.pixel_noise_px**2
+        self.kernel = load_kernel(self.model, self.R) if compiled else None
+        # the image's largest pixel coordinates, as in PinholeCamera.in_image (smallest −0.5)
+        self._uv_max = (self.camera.width_px - 0.5, self.camera.height_px - 0.5)
         self.gate = float(chi2.ppf(self.cfg.gate_probability, 2))  # eq. (13) threshold
         self.max_speed_mps = profile.target.max_speed_mps
         self.poses = PoseHistory(self.cfg.pose_history_s, self.cfg.pose_max_extrapolation_s)
@@ -197,6 +206,7 @@ class EKFBank:
         self._last_step_t_s = -math.inf
         self._counts: Counter[str] = Counter()
         self._rejections = Rejections()
+        self._rejections_total = 0
         # buffer of unassigned measurements: capture times and points on the pad plane
         self._buf_t = np.zeros(0)
         self._buf_z = np.zeros(0, dtype=np.complex128)
@@ -233,8 +243,10 @@ class EKFBank:
 
     @property
     def rejections(self) -> Rejections:
-        if sum(self._counts.values()) != self._rejections.total:
+        total = sum(self._counts.values())
+        if total != self._rejections_total:
             self._rejections = Rejections(**{r.value: self._counts[r.value] for r in RejectReason})
+            self._rejections_total = total
         return self._rejections
 
     @property
@@ -258,10 +270,11 @@ class EKFBank:
 
     def _estimate(self, tr: _Track, t_s: float, prior: tuple[FloatArray, FloatArray] | None = None
                   ) -> TargetEstimate:
-        x, P = tr.prior(t_s) if prior is None else prior
-        psi = float(x[IPSI])
-        psi = (psi + math.pi) % (2.0 * math.pi) - math.pi
-        speed = self.model.speed(x)
+        x_a, P = tr.prior(t_s, self.kernel) if prior is None else prior
+        x = x_a.tolist()  # plain floats: cheaper than numpy scalars
+        n = len(x)
+        psi = (x[IPSI] + math.pi) % (2.0 * math.pi) - math.pi
+        speed = x[IV] if n > IV else self.model.known_speed_mps
         confirmed = tr.n_updates >= self.cfg.confirm_updates
         std = position_std_m(P)
         conf = min(1.0, self.cfg.confident_position_std_m / std) if confirmed and std > 0 else 0.0
@@ -271,7 +284,7 @@ class EKFBank:
             vel_ned_mps=np.array([speed * math.cos(psi), speed * math.sin(psi), 0.0]),
             heading_rad=psi,
             speed_mps=speed,
-            turn_rate_radps=self.model.turn_rate(x),
+            turn_rate_radps=x[IW] if n > IW else 0.0,
             covariance=0.5 * (P + P.T),
             state_names=self.model.state_names,
             track_id=tr.track_id,
@@ -306,9 +319,22 @@ class EKFBank:
 
         # eq. (12)–(13) for every filter against every candidate; Z inside the gate
         frame = FrameGeometry.of(self.camera, pose)
+        kernel = self.kernel if not frame.distorted else None
+        if kernel is not None:
+            cam = self.camera
+            kernel.set_frame(frame.L_ci, frame.origin_ned_m, self.pad_down_m, cam.fx, cam.fy,
+                             cam.cx, cam.cy, zs)
         pairs: list[tuple[float, int, int]] = []
-        innovations: list[_Innovation | None] = []
+        innovations: list[_Innovation | Gate | None] = []
         for i, tr in enumerate(self._tracks):
+            if kernel is not None:
+                status, g = kernel.gate(tr.ekf.x, tr.ekf.P, t - tr.ekf.t_s)
+                tr.cached_prior = (t, g.x, g.P)
+                innovations.append(g if status == 0 else None)
+                if status == 0:
+                    d2 = g.d2.tolist()
+                    pairs.extend((d2[j], i, j) for j in np.flatnonzero(g.d2 <= self.gate).tolist())
+                continue
             x_p, P_p = tr.ekf.prior(t)
             tr.cached_prior = (t, x_p, P_p)
             pred = predict_pixel(self.camera, x_p, self.pad_down_m, frame)
@@ -332,9 +358,16 @@ class EKFBank:
             used_tracks.add(i)
             used_cands.add(j)
             inn = innovations[i]
-            assert inn is not None
             tr = self._tracks[i]
-            if tr.ekf.update(t, inn.x, inn.P, inn.r[j], inn.H, self.R, inn.S_inv):
+            if isinstance(inn, Gate):
+                assert kernel is not None
+                u, v = zs[j].tolist()
+                res = kernel.update(inn, u - float(inn.meas[0]), v - float(inn.meas[1]))
+                ok = res is not None and tr.ekf.accept(t, res[0], res[1])
+            else:
+                assert inn is not None
+                ok = tr.ekf.update(t, inn.x, inn.P, inn.r[j], inn.H, self.R, inn.S_inv)
+            if ok:
                 tr.last_update_t_s = t
                 tr.n_updates += 1
                 tr.cached_prior = None
@@ -348,7 +381,12 @@ class EKFBank:
 
     def _valid_pixels(self, det: Detections) -> FloatArray:
         """The candidates' centres (m, 2) that are finite and inside the image; counts the rest."""
-        uv = np.array([(c.u_px, c.v_px) for c in det.candidates], dtype=np.float64)
+        pairs = [(c.u_px, c.v_px) for c in det.candidates]
+        u_max, v_max = self._uv_max
+        # plain floats for the common case (NaN fails both comparisons): all inside the image
+        if all(-0.5 <= u <= u_max and -0.5 <= v <= v_max for u, v in pairs):
+            return np.array(pairs, dtype=np.float64)
+        uv = np.array(pairs, dtype=np.float64)
         finite = np.isfinite(uv).all(axis=1)
         if not finite.all():
             self._counts[RejectReason.NON_FINITE] += int(np.count_nonzero(~finite))
@@ -374,6 +412,21 @@ class EKFBank:
 
         Points on the plane are kept as complex numbers north + i·east (distances are |a − b|).
         """
+        tol = self._tolerance_m(pose)
+        search = len(self._tracks) < self.cfg.max_filters
+        if self.kernel is not None and not frame.distorted:
+            # the same in C (kernel.c; the frame was set in _process): this code is its reference
+            res = self.kernel.buffer(self._buf_t, self._buf_z, uv, t, self.cfg.init_window_s,
+                                     tol, self.max_speed_mps, self.cfg.max_buffered_measurements,
+                                     search, self.cfg.init_min_measurements, MAX_SEEDS,
+                                     self.profile.camera.rate_hz)
+            if res is not None:
+                n_ok, self._buf_t, self._buf_z, best = res
+                if n_ok < uv.shape[0]:
+                    self._counts[RejectReason.NO_GROUND_POINT] += uv.shape[0] - n_ok
+                if best:
+                    self._start_and_unbuffer(t, np.array(best), pose)
+                return
         rays = frame.rays_ned(self.camera, uv)
         o = frame.origin_ned_m
         height = self.pad_down_m - float(o[2])  # > 0 when the camera is above the pad
@@ -390,7 +443,6 @@ class EKFBank:
         self._buf_z = np.concatenate([self._buf_z[keep], z])
         # support of a point: points of other frames a platform no faster than max_speed_mps
         # could connect it with, within the noise-level tolerance
-        tol = self._tolerance_m(pose)
         dt = np.abs(self._buf_t[:, None] - self._buf_t)
         near = np.abs(self._buf_z[:, None] - self._buf_z) <= tol + self.max_speed_mps * dt
         score = (near & (dt > 0.0)).sum(axis=1)
@@ -399,7 +451,7 @@ class EKFBank:
             keep_idx = np.sort(np.lexsort((self._buf_t, score))[excess:])
             self._buf_t, self._buf_z = self._buf_t[keep_idx], self._buf_z[keep_idx]
             score = score[keep_idx]
-        if len(self._tracks) < self.cfg.max_filters:
+        if search:
             self._try_start(t, score, pose, tol)
 
     def _try_start(self, t: float, score: NDArray[np.int_], pose: FramePose, tol: float) -> None:
@@ -426,24 +478,32 @@ class EKFBank:
         inl = err <= tol
         inl &= (np.abs(v) <= self.max_speed_mps)[:, :, None]
         counts = inl.sum(axis=2)
-        best: NDArray[np.int_] | None = None
-        for flat in np.argsort(-counts, axis=None, kind="stable")[:MAX_SEEDS]:
-            si, k = divmod(int(flat), earlier.size)
-            if counts[si, k] < need:
+        best: list[int] | None = None
+        times_l = times.tolist()  # plain floats below: cheaper than numpy scalars
+        counts_l = counts.ravel().tolist()
+        for flat in np.argsort(-counts, axis=None, kind="stable")[:MAX_SEEDS].tolist():
+            si, k = divmod(flat, earlier.size)
+            if counts_l[flat] < need:
                 break
             chosen: dict[float, int] = {}  # one point per frame: the one nearest the line
-            for m in np.flatnonzero(inl[si, k]):
-                f = float(times[m])
-                if f not in chosen or err[si, k, m] < err[si, k, chosen[f]]:
-                    chosen[f] = int(m)
-            idx = np.array(sorted(chosen.values()))
+            e = err[si, k].tolist()
+            for m in np.flatnonzero(inl[si, k]).tolist():
+                f = times_l[m]
+                if f not in chosen or e[m] < e[chosen[f]]:
+                    chosen[f] = m
+            idx = sorted(chosen.values())
             # a pad is seen in most frames: at least half of the frames the points span
-            span_frames = (t - float(times[idx[0]])) * self.profile.camera.rate_hz + 1.0
-            if idx.size >= max(need, 0.5 * span_frames) and (best is None or idx.size > best.size):
+            span_frames = (t - times_l[idx[0]]) * self.profile.camera.rate_hz + 1.0
+            if len(idx) >= max(need, 0.5 * span_frames) and (best is None or len(idx) > len(best)):
                 best = idx
-        if best is not None and self._start_filter(t, best, pose):
-            keep = np.ones(times.shape[0], dtype=bool)
-            keep[best] = False
+        if best is not None:
+            self._start_and_unbuffer(t, np.array(best), pose)
+
+    def _start_and_unbuffer(self, t: float, idx: NDArray[np.int_], pose: FramePose) -> None:
+        """Start a filter on the buffered points ``idx``; they leave the buffer if it starts."""
+        if self._start_filter(t, idx, pose):
+            keep = np.ones(self._buf_t.shape[0], dtype=bool)
+            keep[idx] = False
             self._buf_t, self._buf_z = self._buf_t[keep], self._buf_z[keep]
 
     def _start_filter(self, t: float, idx: NDArray[np.int_], pose: FramePose) -> bool:
@@ -498,7 +558,7 @@ class EKFBank:
         cfg = self.cfg
         alive: list[tuple[_Track, tuple[FloatArray, FloatArray]]] = []
         for tr in self._tracks:
-            prior = tr.prior(now_s)
+            prior = tr.prior(now_s, self.kernel)
             unmeasured = now_s - tr.last_update_t_s
             confirmed = tr.n_updates >= cfg.confirm_updates
             if position_std_m(prior[1]) > cfg.drop_position_std_m or unmeasured > cfg.drop_unmeasured_s:

@@ -3,7 +3,9 @@
 The bank runs on synthetic frames with 20 candidates each (the pad and 19 clutter points
 uniform over the image, 5 m above a pad moving at 0.5 m/s); after 2 s of warm-up (the pad's
 track confirmed) each of ``repeats`` frames is timed as one ``EKFBank.step``. Figures are
-medians (the machine is shared and noisy) in microseconds.
+medians (the machine is shared and noisy) in microseconds. ``bank_step_us`` is the compiled
+path (``kernel.py``) when a C compiler is available, ``bank_step_numpy_us`` the same frames
+through the numpy reference.
 """
 
 from __future__ import annotations
@@ -24,9 +26,10 @@ WARMUP_S = 2.0
 CANDIDATES = 20
 
 
-def _time_steps(profile: Profile, n_clutter: int, repeats: int) -> tuple[list[int], list[int]]:
+def _time_steps(profile: Profile, n_clutter: int, repeats: int, compiled: bool = True
+                ) -> tuple[list[int], list[int]]:
     """Per-step times (ns) and filter counts over ``repeats`` frames after the warm-up."""
-    bank = EKFBank(profile)
+    bank = EKFBank(profile, compiled=compiled)
     dt = 1.0 / profile.camera.rate_hz
     truth = ctrv_truth(WARMUP_S + (repeats + 1) * dt, dt, 0.5, 0.0, heading_rad=0.3)
     events = list(scenario(bank.camera, truth, bank.pad_down_m, np.random.default_rng(7),
@@ -53,6 +56,7 @@ def bench_tracker(args: argparse.Namespace) -> dict[str, Any]:
     bank = EKFBank(profile)
     step_ns, tracks = _time_steps(profile, CANDIDATES - 1, repeats)
     one_ns, _ = _time_steps(profile, 0, repeats)
+    numpy_ns, _ = _time_steps(profile, CANDIDATES - 1, repeats, compiled=False)
     dt = 1.0 / profile.camera.rate_hz
     pose_ns: list[int] = []
     for k in range(repeats):
@@ -60,7 +64,7 @@ def bench_tracker(args: argparse.Namespace) -> dict[str, Any]:
         t0 = time.perf_counter_ns()
         bank.add_pose(state)
         pose_ns.append(time.perf_counter_ns() - t0)
-    # one filter alone: predict, measure, update (eq. 2, 4, 5-7)
+    # one filter alone, the numpy reference: predict, measure, update (eq. 2, 4, 5-7)
     ekf = TargetEKF(bank.model, np.array([0.0, 0.0, 0.3, 0.5][: bank.model.n]),
                     np.eye(bank.model.n) * 0.01, 0.0)
     ekf_ns: list[int] = []
@@ -94,6 +98,8 @@ def bench_tracker(args: argparse.Namespace) -> dict[str, Any]:
         "bank_step_p90_us": round(float(np.percentile(arr, 90)), 1),
         "mean_filters": round(float(np.mean(tracks)), 2),
         "bank_step_1_candidate_us": round(float(np.median(one_ns)) / 1e3, 1),
+        "bank_step_numpy_us": round(float(np.median(numpy_ns)) / 1e3, 1),
+        "bank_path": "compiled" if bank.kernel is not None else "numpy (no C compiler)",
         "ekf_predict_update_us": round(float(np.median(ekf_ns)) / 1e3, 1),
         "add_pose_us": round(float(np.median(pose_ns)) / 1e3, 1),
         "numpy_matmul_3x3_us": round(float(np.median(ref_ns)) / 1e3, 2),

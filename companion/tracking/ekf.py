@@ -134,6 +134,12 @@ class TargetEKF:
             P += self.model.process_noise(self.x, dt)
         return x, P
 
+    def accept(self, t_s: float, x: FloatArray, P: FloatArray) -> bool:
+        """Take a state from the compiled update (``kernel.py``), which has already checked it
+        (finite, positive definite, normalised) as :meth:`update` does."""
+        self.x, self.P, self.t_s = x, P, float(t_s)
+        return True
+
     def innovation_covariance(self, H: FloatArray, P: FloatArray, R: FloatArray) -> FloatArray:
         """S = H P⁻ Hᵀ + R (eq. 12)."""
         return H @ P @ H.T + R
