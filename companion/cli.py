@@ -152,6 +152,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--connection", required=True, help="MAVLink connection URL")
     p.add_argument("--camera", required=True, help="camera source")
     p.add_argument("--foxglove", action="store_true", help="serve a live Foxglove view")
+    p.add_argument("--socket", help="control socket path (default: $COMPANION_SOCKET, "
+                   "$RUNTIME_DIRECTORY/control.sock, /run/companion/control.sock)")
+    p.add_argument("--record", help="record every period to DIR/flight-<time>.mcap "
+                   "(default: $STATE_DIRECTORY/flights under systemd, else off)")
 
     p = add("simulate", "fly one landing in the lockstep simulator", _lazy("companion.sim.run", "simulate_command", 6))
     p.add_argument("--profile", default=None, help="profile name or YAML (default: scenario's)")

@@ -228,16 +228,19 @@ def test_run_reports_every_bad_argument_and_exits_78(capsys: pytest.CaptureFixtu
     assert "not built yet" not in err
 
 
-def test_run_with_good_arguments_says_the_runner_is_not_built(
+def test_run_with_good_arguments_and_no_autopilot_fails_after_the_connect_timeout(
         capsys: pytest.CaptureFixture[str], tmp_path: Path,
         monkeypatch: pytest.MonkeyPatch) -> None:
+    from companion.sim.mock_autopilot import free_udp_port
+
     monkeypatch.setenv("COMPANION_SOCKET", str(tmp_path / "control.sock"))
     monkeypatch.delenv("COMPANION_SOCKET_GROUPS", raising=False)
-    code = cli_main(["run", "--profile", "paper", "--connection", "udpin://0.0.0.0:14540",
-                     "--camera", "/dev/null"])
-    err = capsys.readouterr().err
-    assert code == EXIT_FAILED and "configuration is valid" in err and "not built yet" in err
-    assert str(tmp_path / "control.sock") in err
+    code = cli_main(["run", "--profile", "px4_x500", "--connection",
+                     f"udpin://127.0.0.1:{free_udp_port()}", "--camera", "/dev/null"])
+    out, _ = capsys.readouterr()
+    assert code == EXIT_FAILED
+    assert "cannot start" in out and "no PX4 autopilot" in out
+    assert not (tmp_path / "control.sock").exists()  # the socket is removed on exit
 
 
 def test_socket_access_from_the_environment() -> None:

@@ -47,6 +47,7 @@ from companion.profile import AutopilotLink
 
 log = logging.getLogger("companion.autopilot.mavsdk")
 LINK_LOST_S = 3.0
+LANDED_STATE_HZ = 50.0  # EXTENDED_SYS_STATE: at PX4's default 5 Hz a bouncing touchdown is missed
 
 # MAVSDK telemetry FlightMode / LandedState numbers → ours
 _MODES = {0: FlightMode.UNKNOWN, 1: FlightMode.HOLD, 2: FlightMode.TAKEOFF, 3: FlightMode.HOLD,
@@ -134,6 +135,8 @@ class MavsdkPx4:
             (self._tel.subscribe_status_text, self._on_text),
         ]
         self._tasks = [asyncio.create_task(self._pump(sub, fn)) for sub, fn in streams]
+        with contextlib.suppress(Exception):  # the landed state is the runner's contact signal
+            await asyncio.wait_for(self._tel.set_rate_landed_state(LANDED_STATE_HZ), 1.0)
         self._watchdog = DeadmanWatchdog(self._deadman, self._clock, self._deadman_expired,
                                          "mavsdk-deadman").start()
         if not await self._wait(lambda: self._latest is not None

@@ -55,7 +55,9 @@ MAV_FRAME_LOCAL_NED = 1
 MASK_ACCEL_YAW = 2111  # ignore position, velocity, yaw rate
 MASK_PVA_YAW = 2048  # ignore yaw rate
 LINK_LOST_S = 3.0
-STREAMS_HZ = {32: 50.0, 31: 50.0, 245: 5.0}  # LOCAL_POSITION_NED, ATTITUDE_QUATERNION, EXT_SYS_STATE
+# LOCAL_POSITION_NED, ATTITUDE_QUATERNION, EXTENDED_SYS_STATE (the landed state is the
+# runner's contact signal: at 5 Hz a touchdown that bounces is missed)
+STREAMS_HZ = {32: 50.0, 31: 50.0, 245: 50.0}
 LANDED = {1: LandedState.ON_GROUND, 2: LandedState.IN_AIR, 3: LandedState.TAKING_OFF,
           4: LandedState.LANDING}
 

@@ -55,6 +55,15 @@ class PipelineOutput:
         return self.supervisor.state
 
 
+@dataclass(frozen=True)
+class DetectGate:
+    """What the detector is told about a frame: the camera's height above the pad (None:
+    unknown) and the pad's predicted pixel position (None: search the whole frame)."""
+
+    height_m: float | None
+    predicted_px: tuple[float, float] | None
+
+
 def camera_height_above_pad_m(state: VehicleState, camera: PinholeCamera,
                               pad_down_m: float) -> float | None:
     """The camera's height above the pad's plane (for the detector's size gate, eq. 1)."""
@@ -92,13 +101,25 @@ class LandingPipeline:
         ``detector.full_search_every_frames`` frames, and whenever the track is stale, the whole frame is
         searched, so clutter that captured the track cannot hide the pad.
         """
+        return self.detect_gated(image, t_s, frame_id, self.detect_gate(t_s, frame_id, vehicle))
+
+    def detect_gate(self, t_s: float, frame_id: int, vehicle: VehicleState | None) -> DetectGate:
+        """The gates of :meth:`detect` for one frame: the part that reads the tracker. The
+        service computes it on the event loop (where the tracker lives) and runs
+        :meth:`detect_gated` in a worker thread."""
         if vehicle is None:
-            return self.detector.detect(image, t_s, frame_id)
+            return DetectGate(None, None)
         h = camera_height_above_pad_m(vehicle, self.camera, self.pad_down_m)
         predicted = None
         if h is not None and frame_id % self.profile.detector.full_search_every_frames != 0:
             predicted = self.predicted_pixel(t_s, vehicle)
-        return self.detector.detect(image, t_s, frame_id, height_m=h, predicted_px=predicted)
+        return DetectGate(h, predicted)
+
+    def detect_gated(self, image: NDArray[np.uint8], t_s: float, frame_id: int,
+                     gate: DetectGate) -> Detections:
+        """The detector alone, with gates from :meth:`detect_gate` (touches no tracker state)."""
+        return self.detector.detect(image, t_s, frame_id, height_m=gate.height_m,
+                                    predicted_px=gate.predicted_px)
 
     def predicted_pixel(self, t_s: float, vehicle: VehicleState) -> tuple[float, float] | None:
         """Where the primary track expects the pad in a frame taken at ``t_s`` (None: unknown,

@@ -1,4 +1,4 @@
-"""The real-time runner of ``companion run`` (a skeleton: validation and the scheduler).
+"""The real-time runner of ``companion run``: validation, the scheduler, the socket's side.
 
 What is here: :class:`Periodic`, the deadline-based schedule the supervisor and the setpoint
 streamer run on; :func:`stop_on_signals`; :func:`supervise_step` and :func:`service_status`,
@@ -6,7 +6,7 @@ the supervisor's side of the control socket; and :func:`run_command`, which chec
 the connection URL, the camera source and the control socket's settings before anything starts
 (a bad one exits 78, ``EX_CONFIG``, so systemd does not restart it). The tasks themselves
 (camera, detection, tracker, supervisor, planner, setpoint streamer, telemetry in one
-``TaskGroup``) are not built yet: ``run_command`` says so and exits 1.
+``TaskGroup``) are :class:`companion.service.live.LiveRunner`.
 """
 
 from __future__ import annotations
@@ -322,7 +322,7 @@ def load_run_config(args: argparse.Namespace, environ: Mapping[str, str] | None 
         policy = AccessPolicy.from_environ(env)
     except AccessConfigError as e:
         problems.append(f"control socket: {e}")
-    path = socket_path(None, env)
+    path = socket_path(getattr(args, "socket", None), env)
     if not path.parent.is_dir():
         problems.append(f"control socket: directory {path.parent} does not exist "
                         "(RuntimeDirectory= in the unit, or set COMPANION_SOCKET)")
@@ -335,7 +335,8 @@ def load_run_config(args: argparse.Namespace, environ: Mapping[str, str] | None 
 
 def run_command(args: argparse.Namespace, err: TextIO | None = None,
                 environ: Mapping[str, str] | None = None) -> int:
-    """``companion run --profile P --connection URL --camera SOURCE``."""
+    """``companion run --profile P --connection URL --camera SOURCE [--socket PATH]
+    [--record DIR]``: the live runner (:mod:`companion.service.live`) until SIGTERM/SIGINT."""
     err = sys.stderr if err is None else err
     try:
         config = load_run_config(args, environ)
@@ -343,7 +344,19 @@ def run_command(args: argparse.Namespace, err: TextIO | None = None,
         for line in str(e).splitlines():
             print(f"companion run: {line}", file=err)
         return EXIT_CONFIG
-    print(f"companion run: profile '{config.profile.name}', connection {config.connection.url}, "
-          f"camera {config.camera}, control socket {config.socket_path}: the configuration is valid, but the live runner is not built "
-          "yet (issue 8): nothing was started", file=err)
-    return EXIT_FAILED
+    from companion.service.live import LiveRunner, default_record_path
+    from companion.service.logging import setup_logging
+
+    setup_logging()
+    env = dict(os.environ if environ is None else environ)
+    record = default_record_path(getattr(args, "record", None), env)
+    runner = LiveRunner(config, record_path=record)
+
+    async def main() -> int:
+        with stop_on_signals() as stop:
+            return await runner.run(stop)
+
+    rc = asyncio.run(main())
+    for line in runner.stats().lines():
+        print(f"companion run: {line}", file=err)
+    return rc

@@ -241,6 +241,7 @@ class MockAutopilot:
         ini = world_config.initial
         self._s = _Status(mode=initial_mode, armed=ini.armed and not ini.resting)
         self._s.took_off = self._s.armed
+        self._s.hold_yaw_rad = math.radians(ini.yaw_deg)
         self._s.mode_history.append(ModeChange(0.0, time.monotonic(), initial_mode))
         self.params: dict[str, float] = dict(PX4_PARAMS if options.flavour is Flavour.PX4
                                              else AP_PARAMS)
@@ -489,6 +490,7 @@ class MockAutopilot:
                                 else "Arming denied: not landed")
         s.armed, s.armed_at_s, s.took_off = True, t, False
         s.landed_since_s = None
+        s.hold_yaw_rad = self.world.vehicle.euler()[2]  # hold the heading it stands at
         self._statustext(t, "Armed by external command", mavlink.MAV_SEVERITY_INFO)
         return MAV_RESULT_ACCEPTED
 

@@ -1,0 +1,33 @@
+"""``python3 -m companion.service.bench [--autopilot px4|ardupilot] [--record DIR]``: one
+real-time SITL landing (:func:`companion.service.sitl_flight.fly`), printing its outcome, the
+frame-capture → setpoint latency (p50/p99) and the setpoint period jitter."""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import logging
+from pathlib import Path
+
+from companion.service.sitl_flight import fly
+from companion.sim.contact import ContactOutcome
+from companion.sim.mock_autopilot import Flavour
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="python3 -m companion.service.bench", description=__doc__)
+    ap.add_argument("--autopilot", choices=[f.value for f in Flavour], default="px4")
+    ap.add_argument("--record", help="write the runner's flight to DIR/flight.mcap")
+    ap.add_argument("--verbose", action="store_true", help="the runner's log on stderr")
+    args = ap.parse_args(argv)
+    logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING,
+                        format="%(relativeCreated)8.0f %(levelname)s %(name)s: %(message)s")
+    record = Path(args.record) / "flight.mcap" if args.record else None
+    flight = asyncio.run(fly(Flavour(args.autopilot), record=record))
+    for line in flight.summary():
+        print(line)
+    return 0 if flight.outcome is ContactOutcome.LANDED and not flight.violations else 1
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,194 @@
+"""One real-time landing through the mock autopilot: the live runner, the adapter, the socket.
+
+:func:`fly` starts the mock (:mod:`companion.sim.mock_autopilot`: its world, its MAVLink over
+loopback UDP and its MJPEG camera on free ports) in this process, the
+:class:`~companion.service.live.LiveRunner` with the flavour's adapter (MAVSDK for PX4,
+pymavlink for ArduPilot), and plays the operator through the control socket with the operator
+client's :func:`~companion.service.client.request`: ``arm``, ``takeoff``, ``track`` once in
+hover, ``land`` two seconds into tracking. The outcome is the mock's first contact, classified
+by the same contact model as ``companion simulate``.
+
+The scenario (:data:`SCENARIO`): the paper's profile and platform (straight at 0.335 m/s, the
+chase station 0.8 m behind, 0.6 m beside and 2 m above the pad, yaw 90°), the vehicle on the
+ground 2.5 m ahead of the pad and 0.6 m beside its path; the profile's autopilot is the
+flavour's (acceleration setpoints), the paper's own custom airframe mode aside.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import itertools
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import yaml
+
+from companion.mission.events import State
+from companion.profile import Profile
+from companion.service.client import request
+from companion.service.control_socket import AccessPolicy
+from companion.service.live import LiveRunner, LiveStats
+from companion.service.protocol import Accepted, Refused, Request, StatusReply
+from companion.service.runner import RunConfig, parse_connection_url
+from companion.sim.contact import ContactOutcome
+from companion.sim.mock_autopilot import (
+    Flavour,
+    MockAutopilot,
+    MockOptions,
+    Violation,
+    free_udp_port,
+    scenario_world,
+)
+
+SCENARIO = {
+    "name": "sitl_paper_straight",
+    "description": "take off beside the paper's platform (straight, 0.335 m/s), chase it, land",
+    "profile": "paper",
+    "seed": 3,
+    "duration_s": 60.0,
+    "platform": {"pattern": "straight", "speed_mps": 0.335, "heading_deg": 0.0},
+    "vehicle": {"start": "ground", "start_relative_ned_m": [2.5, 0.6, 0.0],
+                "chase_offset_m": [-0.8, 0.6, -2.0], "yaw_deg": 90.0},
+    "wind": {"mean_ned_mps": [0.0, 0.0, 0.0], "gust_std_mps": [0.0, 0.0, 0.0]},
+    "camera": {"dropouts_s": []},
+    "clutter": {"distractors": 0},
+    # what the operator of :func:`fly` does, for the lockstep twin (``companion simulate``)
+    "script": [{"command": "arm", "at_s": 0.5}, {"command": "takeoff", "at_s": 1.0},
+               {"command": "track", "when": "hover", "delay_s": 0.5},
+               {"command": "land", "when": "tracking", "delay_s": 2.0}],
+}
+TRACK_BEFORE_LAND_S = 2.0
+
+
+@dataclass(frozen=True)
+class Reply:
+    command: str
+    accepted: bool
+    state: str | None
+    reason: str | None
+
+
+@dataclass
+class SitlFlight:
+    flavour: Flavour
+    profile: Profile
+    outcome: ContactOutcome | None = None
+    touchdown_reason: str = ""
+    pad_offset_m: float | None = None
+    touchdown_t_s: float | None = None
+    violations: list[Violation] = field(default_factory=list)
+    replies: list[Reply] = field(default_factory=list)
+    states_reported: list[State] = field(default_factory=list)  # by `status`, in order
+    states_stepped: list[State] = field(default_factory=list)  # every supervisor state
+    transitions: list[str] = field(default_factory=list)  # the last ten, with their reasons
+    stats: LiveStats | None = None
+    runner_rc: int | None = None
+    wall_s: float = 0.0
+    mock_overruns: int = 0
+
+    def summary(self) -> list[str]:
+        td = ("no touchdown" if self.outcome is None else
+              f"{self.outcome.value} ({self.touchdown_reason}) at t={self.touchdown_t_s:.2f} s, "
+              f"{self.pad_offset_m:.3f} m from the pad centre")
+        return [f"{self.flavour.value}: {td}; {len(self.violations)} setpoint violations; "
+                f"{self.wall_s:.1f} s wall; mock overruns {self.mock_overruns}",
+                "states reported by status: " + " ".join(s.value for s in self.states_reported),
+                "transitions: " + "; ".join(self.transitions),
+                "operator: " + "; ".join(f"{r.command} " + (f"accepted ({r.state})" if r.accepted
+                                                           else f"refused ({r.reason})")
+                                         for r in self.replies),
+                *(self.stats.lines() if self.stats else [])]
+
+
+def _status(path: Path, ids: itertools.count[int]) -> StatusReply | None:
+    try:
+        r = request(path, Request(id=next(ids), command="status"), timeout_s=2.0)
+    except Exception:
+        return None
+    return r if isinstance(r, StatusReply) else None
+
+
+async def fly(flavour: Flavour, *, timeout_s: float = 90.0, record: Path | None = None,
+              socket_dir: Path | None = None) -> SitlFlight:
+    """Fly :data:`SCENARIO` in real time; bounded by ``timeout_s`` of wall time."""
+    wall0 = time.monotonic()
+    tmp = tempfile.TemporaryDirectory(prefix="companion-sitl-")
+    with tmp:
+        base = Path(socket_dir or tmp.name)
+        scenario_path = Path(tmp.name) / "scenario.yaml"
+        scenario_path.write_text(yaml.safe_dump(SCENARIO))
+        profile, world_config, _ = scenario_world(str(scenario_path), flavour)
+        port = free_udp_port()
+        kind = "px4" if flavour is Flavour.PX4 else "ardupilot"
+        link = profile.autopilot.model_copy(update={
+            "kind": kind, "setpoint": "acceleration", "connection": f"udpin://127.0.0.1:{port}"})
+        profile = profile.model_copy(update={"autopilot": link})
+        flight = SitlFlight(flavour, profile)
+        mock = MockAutopilot(profile, world_config,
+                             MockOptions(flavour=flavour, target_port=port, camera=True))
+        sock = base / "control.sock"
+        with mock:
+            assert mock.camera_url is not None
+            config = RunConfig(profile, parse_connection_url(link.connection), mock.camera_url,
+                               sock, AccessPolicy())
+            runner = LiveRunner(config, record_path=record)
+            stop = asyncio.Event()
+            task = asyncio.create_task(runner.run(stop))
+            try:
+                await _operator(flight, sock, wall0 + timeout_s, task)
+            finally:
+                stop.set()
+                flight.runner_rc = await asyncio.wait_for(task, 20.0)
+            flight.stats = runner.stats()
+            flight.states_stepped = list(runner.outputs_seen)
+            flight.transitions = [f"t={t.t_s:.2f} {t.from_state.value}->{t.to_state.value} "
+                                  f"({t.reason.value})" for t in runner.transitions.items()]
+            flight.violations = list(mock.violations)
+            flight.mock_overruns = mock.overruns
+            td = mock.touchdown
+            if td is not None:
+                flight.outcome, flight.touchdown_reason = td.outcome, td.reason
+                flight.pad_offset_m, flight.touchdown_t_s = td.offset_m, td.t_s
+    flight.wall_s = time.monotonic() - wall0
+    return flight
+
+
+async def _operator(flight: SitlFlight, sock: Path, deadline: float,
+                    runner: asyncio.Task[int]) -> None:
+    ids = itertools.count(1)
+    entered: dict[State, float] = {}
+
+    async def poll() -> State | None:
+        s = await asyncio.to_thread(_status, sock, ids)
+        if s is None:
+            return None
+        state = s.status.state
+        if not flight.states_reported or flight.states_reported[-1] is not state:
+            flight.states_reported.append(state)
+            entered[state] = time.monotonic()
+        return state
+
+    async def send(command: str) -> None:
+        r = await asyncio.to_thread(request, sock, Request(id=next(ids), command=command), 2.0)
+        if isinstance(r, Accepted):
+            flight.replies.append(Reply(command, True, r.state.value if r.state else None, None))
+        elif isinstance(r, Refused):
+            flight.replies.append(Reply(command, False, None, str(r.reason)))
+
+    script = [("arm", State.IDLE, 0.5), ("takeoff", State.ARMED, 0.3),
+              ("track", State.HOVER, 0.5), ("land", State.TRACKING, TRACK_BEFORE_LAND_S)]
+    done = {State.LANDED, State.ABORT_HOLD}
+    landed_at: float | None = None
+    while time.monotonic() < deadline and not runner.done():
+        state = await poll()
+        now = time.monotonic()
+        if state is not None and script and state is script[0][1] \
+                and now - entered[state] >= script[0][2]:
+            await send(script.pop(0)[0])
+        if state in done and landed_at is None:
+            landed_at = now
+        if landed_at is not None and now - landed_at > 1.0:
+            return
+        await asyncio.sleep(0.05)
