@@ -28,6 +28,7 @@ from typing import Any
 import numpy as np
 
 from companion.autopilot.port import (
+    AdapterBase,
     AutopilotError,
     CommandRejectedError,
     ConnectTimeoutError,
@@ -69,7 +70,7 @@ def _route_mavsdk_log() -> None:
     log_subscribe(handler)
 
 
-class MavsdkPx4:
+class MavsdkPx4(AdapterBase):
     """:class:`~companion.autopilot.port.AutopilotPort` for PX4 through MAVSDK."""
 
     def __init__(self, link: AutopilotLink, *, clock: Callable[[], float] = time.monotonic) -> None:
@@ -335,40 +336,8 @@ class MavsdkPx4:
 
     # -- the port's properties ---------------------------------------------------------------
 
-    def latest(self) -> Telemetry | None:
-        return self._latest
-
-    async def telemetry(self) -> AsyncIterator[Telemetry]:
-        q: asyncio.Queue[Telemetry] = asyncio.Queue(maxsize=1)
-        self._subscribers.append(q)
-        try:
-            while True:
-                yield await q.get()
-        finally:
-            self._subscribers.remove(q)
-
-    @property
-    def mode(self) -> FlightMode:
-        return self._mode
-
-    @property
-    def offboard_active(self) -> bool:
-        return self._offboard
-
-    @property
-    def deadman_tripped(self) -> bool:
-        return self._interrupted and self.deadman_trips > 0
-
     async def close(self) -> None:
-        if self._watchdog is not None:
-            self._watchdog.stop()
-            self._watchdog = None
-        for task in self._tasks:
-            task.cancel()
-        for task in self._tasks:
-            with contextlib.suppress(asyncio.CancelledError, Exception):
-                await task
-        self._tasks = []
+        await self._stop_background()
         for plugin in (self._offboard_plugin, self._action, self._tel):
             if plugin is not None:
                 with contextlib.suppress(Exception):

@@ -22,6 +22,7 @@ Rules every adapter keeps:
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import math
 import threading
 from collections.abc import AsyncIterator, Awaitable, Callable
@@ -281,3 +282,55 @@ async def with_retries(what: str, attempt: Callable[[], Awaitable[T]], timeout_s
         except TimeoutError:
             continue
     raise CommandTimeoutError(f"{what}: no answer after {1 + retries} attempts of {timeout_s:g} s")
+
+
+class AdapterBase:
+    """What the MAVLink adapters share: the newest telemetry and its fan-out to subscribers,
+    the mode and offboard flags the port reports, and stopping their background work.
+    Subclasses set the attributes below in their constructors."""
+
+    _latest: Telemetry | None
+    _subscribers: list[asyncio.Queue[Telemetry]]
+    _mode: FlightMode
+    _offboard: bool
+    _interrupted: bool
+    deadman_trips: int
+    _watchdog: DeadmanWatchdog | None
+    _tasks: list[asyncio.Task[None]]
+
+    def latest(self) -> Telemetry | None:
+        return self._latest
+
+    async def telemetry(self) -> AsyncIterator[Telemetry]:
+        q: asyncio.Queue[Telemetry] = asyncio.Queue(maxsize=1)
+        self._subscribers.append(q)
+        try:
+            while True:
+                yield await q.get()
+        finally:
+            self._subscribers.remove(q)
+
+    @property
+    def mode(self) -> FlightMode:
+        return self._mode
+
+    @property
+    def offboard_active(self) -> bool:
+        return self._offboard
+
+    @property
+    def deadman_tripped(self) -> bool:
+        return self._interrupted and self.deadman_trips > 0
+
+    async def _stop_background(self) -> None:
+        """Stop the dead-man's watchdog and cancel the adapter's tasks (their errors, too late
+        to matter, are dropped)."""
+        if self._watchdog is not None:
+            self._watchdog.stop()
+            self._watchdog = None
+        for task in self._tasks:
+            task.cancel()
+        for task in self._tasks:
+            with contextlib.suppress(asyncio.CancelledError, Exception):
+                await task
+        self._tasks = []

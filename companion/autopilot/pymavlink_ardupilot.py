@@ -20,7 +20,7 @@ import contextlib
 import math
 import threading
 import time
-from collections.abc import AsyncIterator, Callable
+from collections.abc import Callable
 from typing import Any, ClassVar
 
 import numpy as np
@@ -28,6 +28,7 @@ import numpy as np
 from companion.autopilot.mavlink_link import mavlink2_connection
 from companion.autopilot.modes import AP_MODES, ardupilot_flight_mode
 from companion.autopilot.port import (
+    AdapterBase,
     AutopilotError,
     CommandRejectedError,
     ConnectTimeoutError,
@@ -62,7 +63,7 @@ LANDED = {1: LandedState.ON_GROUND, 2: LandedState.IN_AIR, 3: LandedState.TAKING
           4: LandedState.LANDING}
 
 
-class PymavlinkArduPilot:
+class PymavlinkArduPilot(AdapterBase):
     """:class:`~companion.autopilot.port.AutopilotPort` for ArduPilot Copter."""
 
     offboard_mode = FlightMode.OFFBOARD  # GUIDED
@@ -372,40 +373,8 @@ class PymavlinkArduPilot:
 
     # -- telemetry ---------------------------------------------------------------------------
 
-    def latest(self) -> Telemetry | None:
-        return self._latest
-
-    async def telemetry(self) -> AsyncIterator[Telemetry]:
-        q: asyncio.Queue[Telemetry] = asyncio.Queue(maxsize=1)
-        self._subscribers.append(q)
-        try:
-            while True:
-                yield await q.get()
-        finally:
-            self._subscribers.remove(q)
-
-    @property
-    def mode(self) -> FlightMode:
-        return self._mode
-
-    @property
-    def offboard_active(self) -> bool:
-        return self._offboard
-
-    @property
-    def deadman_tripped(self) -> bool:
-        return self._interrupted and self.deadman_trips > 0
-
     async def close(self) -> None:
-        if self._watchdog is not None:
-            self._watchdog.stop()
-            self._watchdog = None
-        for task in self._tasks:
-            task.cancel()
-        for task in self._tasks:
-            with contextlib.suppress(asyncio.CancelledError):
-                await task
-        self._tasks = []
+        await self._stop_background()
         self._stop.set()
         if self._reader is not None:
             await asyncio.to_thread(self._reader.join, 2.0)
