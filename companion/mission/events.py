@@ -195,6 +195,15 @@ _ALREADY_UP = {State.TAKEOFF, State.HOVER, State.TRACKING, State.APPROACH, State
                State.ABORTING, State.ABORT_HOLD}
 
 
+def _unhealthy(c: Conditions) -> CommandDecision | None:
+    """The refusal of a command that needs the link and valid telemetry, or None."""
+    if not c.link_ok:
+        return _refuse(Refusal.LINK_DOWN)
+    if not c.telemetry_ok:
+        return _refuse(Refusal.TELEMETRY_INVALID)
+    return None
+
+
 def command_decision(state: State, command: Command, c: Conditions) -> CommandDecision:
     """What ``command`` does in ``state`` (the command table of docs/supervisor.md)."""
     if command is Command.ABORT:
@@ -208,22 +217,14 @@ def command_decision(state: State, command: Command, c: Conditions) -> CommandDe
 
     if command is Command.ARM:
         if state in (State.IDLE, State.LANDED):
-            if not c.link_ok:
-                return _refuse(Refusal.LINK_DOWN)
-            if not c.telemetry_ok:
-                return _refuse(Refusal.TELEMETRY_INVALID)
-            return _go(State.ARMED, Reason.OPERATOR_ARM)
+            return _unhealthy(c) or _go(State.ARMED, Reason.OPERATOR_ARM)
         if state is State.TOUCHDOWN:
             return _refuse(Refusal.MOTORS_CUT)
         return _refuse(Refusal.ALREADY_ARMED)
 
     if command is Command.TAKEOFF:
         if state is State.ARMED:
-            if not c.link_ok:
-                return _refuse(Refusal.LINK_DOWN)
-            if not c.telemetry_ok:
-                return _refuse(Refusal.TELEMETRY_INVALID)
-            return _go(State.TAKEOFF, Reason.OPERATOR_TAKEOFF)
+            return _unhealthy(c) or _go(State.TAKEOFF, Reason.OPERATOR_TAKEOFF)
         if state in _ALREADY_UP:
             return _refuse(Refusal.ALREADY_AIRBORNE)
         if state is State.TOUCHDOWN:

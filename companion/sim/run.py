@@ -158,9 +158,8 @@ def run_scenario(
         out, est = po.supervisor, po.estimate
         record(po)
         for tr in out.transitions:  # an abort's reason is its cause, not how it ended
-            if tr.to_state is State.ABORTING or not reason.startswith("abort: "):
-                reason = ("abort: " + tr.reason.value if tr.to_state is State.ABORTING
-                          else tr.reason.value)
+            if tr.to_state is State.ABORTING:
+                reason = "abort: " + tr.reason.value
         pout = po.planner
         if pout is not None and pout.solve is not None:
             solve_times.append(pout.solve.solve_time_s)
