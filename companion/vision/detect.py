@@ -296,7 +296,8 @@ class CascadeDetector:
             return cands
         patches = candidate_patches(frame, cands, ver.spec.patch_px)
         inverted = np.array([inv for _, inv in found])
-        patches[inverted] = 255 - patches[inverted]
+        if inverted.any():
+            patches[inverted] = 255 - patches[inverted]
         margin = (self.config.far_verify_margin if search is self.far
                   else self.config.verify_margin)
         keep = ver.scores(patches) >= ver.threshold + margin
@@ -335,8 +336,9 @@ class CascadeDetector:
             rects, neighbours = search.classifier.detectMultiScale2(  # type: ignore[call-overload]
                 img, scaleFactor=factor, minNeighbors=min_neighbors, **kw
             )
-            for (x, y, w, h), n in zip(np.asarray(rects).reshape(-1, 4), np.ravel(neighbours),
-                                       strict=True):
+            # as Python numbers: NumPy scalars make the arithmetic below 3x slower (same doubles)
+            for (x, y, w, h), n in zip(np.asarray(rects).reshape(-1, 4).tolist(),
+                                       np.ravel(neighbours).tolist(), strict=True):
                 # (0, 0) is the centre of the top-left pixel: a w-wide box from x spans x … x+w−1
                 u = sw.x0 + (x + (w - 1) / 2.0 + 0.5) / scale - 0.5
                 v = sw.y0 + (y + (h - 1) / 2.0 + 0.5) / scale - 0.5
