@@ -503,11 +503,11 @@ class Detector(Model):
     min_neighbors: int = Field(default=2, ge=0, le=100)
     max_candidates: int = Field(default=20, ge=1, le=200)
     roi_size_factor: Pos = Field(
-        default=0.7, description="half-side of the search region around a predicted pad, in pad "
+        default=0.75, description="half-side of the search region around a predicted pad, in pad "
         "sizes, plus roi_margin_px (the window itself needs 0.56; predicted from the capture-time "
         "pose, the pad is found close to it: docs/results.md, session 5)"
     )
-    roi_margin_px: NonNeg = 4.0
+    roi_margin_px: NonNeg = 8.0
     full_search_every_frames: int = Field(
         default=50, ge=1, le=1000,
         description="search the whole frame every this many frames even while a track is fresh "
