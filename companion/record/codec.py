@@ -5,8 +5,10 @@ Python's ``repr``), which reads back to the very same double, so
 :class:`~companion.mission.pipeline.PipelineInputs` round-trip exactly. JSON has no NaN or
 infinity: those go out as the strings ``"nan"``, ``"inf"`` and ``"-inf"`` (the schemas allow a
 number or one of those strings) and come back as floats. Every float reaches :func:`dumps`
-through :func:`num` or :func:`arr`, which make that conversion (orjson itself would write a
-bare NaN as ``null``).
+either through :func:`num` or :func:`arr`, which make that conversion, or in a message whose
+numbers were all checked finite at once (the encoders below: the sum of a message's numbers is
+finite only when each is; a message that fails goes through :func:`json_safe`, which converts
+as :func:`num` does). orjson itself would write a bare NaN as ``null``.
 
 Every per-period message carries ``period``, the index of the pipeline step it belongs to, so
 the reader and replay can line the topics up without relying on timestamps.
@@ -15,12 +17,13 @@ the reader and replay can line the topics up without relying on timestamps.
 from __future__ import annotations
 
 import math
+from math import isfinite
 from typing import Any
 
 import numpy as np
 import orjson
 
-from companion.geometry import quat_to_euler
+from companion.geometry import rot_to_euler
 from companion.messages import Candidate, Detections, VehicleState
 from companion.mission.events import Command
 from companion.mission.pipeline import PipelineInputs
@@ -63,6 +66,31 @@ def opt_arr(a: Any) -> Any:
     return None if a is None else arr(a)
 
 
+_F64 = np.dtype(np.float64)
+
+
+def floats(a: Any) -> Any:
+    """An array (any shape) as nested lists of Python floats, non-finite ones left as they are:
+    the encoders below check a message's numbers once (the sum of them all is finite only when
+    every one is) and give the rare message with NaN or ±inf to :func:`json_safe`."""
+    if type(a) is np.ndarray and (a.dtype is _F64 or a.dtype == _F64):  # (unpickled: a copy)
+        return a.tolist()
+    return np.asarray(a, dtype=np.float64).tolist()
+
+
+def json_safe(o: Any) -> Any:
+    """A message built from :func:`floats` and plain floats, with every non-finite float
+    replaced by its string (:func:`num`): what the element-wise :func:`arr` and :func:`num`
+    give. The slow path, for the messages whose check failed."""
+    if type(o) is float:
+        return o if isfinite(o) else num(o)
+    if type(o) is list:
+        return [json_safe(x) for x in o]
+    if type(o) is dict:
+        return {k: json_safe(v) for k, v in o.items()}
+    return o
+
+
 def to_float(v: Any, where: str) -> float:
     if isinstance(v, bool):
         raise RecordFormatError(f"{where}: expected a number, got {v!r}")
@@ -98,9 +126,11 @@ def _get(d: Any, key: str, where: str) -> Any:
 
 
 def encode_vehicle(v: VehicleState) -> JsonDict:
-    return {"t_s": num(v.t_s), "pos_ned_m": arr(v.pos_ned_m), "vel_ned_mps": arr(v.vel_ned_mps),
-            "q_world_body": arr(v.q_world_body), "omega_body_radps": arr(v.omega_body_radps),
-            "armed": bool(v.armed), "landed": bool(v.landed)}
+    d = {"t_s": float(v.t_s), "pos_ned_m": floats(v.pos_ned_m),
+         "vel_ned_mps": floats(v.vel_ned_mps), "q_world_body": floats(v.q_world_body),
+         "omega_body_radps": floats(v.omega_body_radps),
+         "armed": bool(v.armed), "landed": bool(v.landed)}
+    return d if v.is_finite() else json_safe(d)  # is_finite: cached in the state
 
 
 def decode_vehicle(d: Any, where: str = "vehicle") -> VehicleState:
@@ -115,15 +145,33 @@ def decode_vehicle(d: Any, where: str = "vehicle") -> VehicleState:
     )
 
 
+def _candidate(c: Candidate) -> tuple[JsonDict, float]:
+    """A candidate's message and the sum of its numbers (finite only when every one is)."""
+    u, v, w, h, s = float(c.u_px), float(c.v_px), float(c.width_px), float(c.height_px), float(c.score)
+    hd = None if c.heading_rad is None else float(c.heading_rad)
+    return ({"u_px": u, "v_px": v, "width_px": w, "height_px": h, "score": s, "heading_rad": hd},
+            u + v + w + h + s + (0.0 if hd is None else hd))
+
+
 def encode_candidate(c: Candidate) -> JsonDict:
-    return {"u_px": num(c.u_px), "v_px": num(c.v_px), "width_px": num(c.width_px),
-            "height_px": num(c.height_px), "score": num(c.score),
-            "heading_rad": None if c.heading_rad is None else num(c.heading_rad)}
+    d, total = _candidate(c)
+    return d if isfinite(total) else json_safe(d)
 
 
-def encode_detections(d: Detections) -> JsonDict:
-    return {"t_s": num(d.t_s), "frame_id": int(d.frame_id),
-            "candidates": [encode_candidate(c) for c in d.candidates]}
+def encode_detections(d: Detections, period: int | None = None) -> JsonDict:
+    """One frame's candidates; with ``period`` first when given (the detections topic's
+    message, the same keys in the same order as ``{"period": k, **encode_detections(d)}``)."""
+    t = float(d.t_s)
+    total = t
+    cands = []
+    for c in d.candidates:
+        m, s = _candidate(c)
+        cands.append(m)
+        total += s
+    msg: JsonDict = {"t_s": t, "frame_id": int(d.frame_id), "candidates": cands}
+    if period is not None:
+        msg = {"period": period, **msg}
+    return msg if isfinite(total) else json_safe(msg)
 
 
 def decode_detections(d: Any, where: str = "detections") -> Detections:
@@ -144,16 +192,18 @@ def decode_detections(d: Any, where: str = "detections") -> Detections:
 
 
 def encode_inputs(period: int, inp: PipelineInputs) -> JsonDict:
-    return {
+    t = float(inp.t_s)
+    d = {
         "period": period,
-        "t_s": num(inp.t_s),
+        "t_s": t,
         "vehicle": None if inp.vehicle is None else encode_vehicle(inp.vehicle),
-        "detections": [encode_detections(d) for d in inp.detections],
+        "detections": [encode_detections(x) for x in inp.detections],
         "commands": [c.value for c in inp.commands],
         "contact": bool(inp.contact),
         "link_ok": bool(inp.link_ok),
         "camera_ok": bool(inp.camera_ok),
     }
+    return d if isfinite(t) else json_safe(d)  # the parts made themselves safe
 
 
 def decode_inputs(d: Any, where: str = "inputs") -> PipelineInputs:
@@ -178,63 +228,101 @@ def decode_inputs(d: Any, where: str = "inputs") -> PipelineInputs:
 
 
 def encode_target(e: TargetEstimate) -> JsonDict:
-    return {"t_s": num(e.t_s), "pos_ned_m": arr(e.pos_ned_m), "vel_ned_mps": arr(e.vel_ned_mps),
-            "heading_rad": num(e.heading_rad), "speed_mps": num(e.speed_mps),
-            "turn_rate_radps": num(e.turn_rate_radps), "covariance": arr(e.covariance),
-            "state_names": list(e.state_names), "track_id": int(e.track_id),
-            "age_s": num(e.age_s), "since_update_s": num(e.since_update_s),
-            "confidence": num(e.confidence), "confirmed": bool(e.confirmed)}
+    pos, vel, cov = floats(e.pos_ned_m), floats(e.vel_ned_mps), floats(e.covariance)
+    t, hd, sp, tr = float(e.t_s), float(e.heading_rad), float(e.speed_mps), float(e.turn_rate_radps)
+    age, since, conf = float(e.age_s), float(e.since_update_s), float(e.confidence)
+    d = {"t_s": t, "pos_ned_m": pos, "vel_ned_mps": vel, "heading_rad": hd, "speed_mps": sp,
+         "turn_rate_radps": tr, "covariance": cov, "state_names": list(e.state_names),
+         "track_id": int(e.track_id), "age_s": age, "since_update_s": since,
+         "confidence": conf, "confirmed": bool(e.confirmed)}
+    try:
+        ok = isfinite(t + hd + sp + tr + age + since + conf + sum(pos) + sum(vel)
+                      + sum(map(sum, cov)))
+    except TypeError:  # not vectors and a matrix: the general walk decides
+        ok = False
+    return d if ok else json_safe(d)
 
 
 def encode_estimate(period: int, t_s: float, est: TargetEstimate | None,
                     bank: BankOutput | None) -> JsonDict:
     """The estimate the supervisor used (predicted to ``t_s``) and the bank's summary."""
-    return {
-        "period": period, "t_s": num(t_s),
+    t = float(t_s)
+    conf = 0.0 if bank is None else float(bank.confidence)
+    d = {
+        "period": period, "t_s": t,
         "estimate": None if est is None else encode_target(est),
         "bank": None if bank is None else {
-            "confidence": num(bank.confidence), "confident": bool(bank.confident),
+            "confidence": conf, "confident": bool(bank.confident),
             "primary_updated": bool(bank.primary_updated), "tracks": len(bank.tracks),
             "rejections": bank.rejections.as_dict(),
         },
     }
+    return d if isfinite(t + conf) else json_safe(d)
 
 
 def encode_plan(period: int, p: PlannerOutput) -> JsonDict:
     """A planner output; the plan's arrays only when a solve was made this period."""
-    solved = p.solve is not None
-    return {
-        "period": period, "t_s": num(p.t_s), "status": p.status.value, "latched": bool(p.latched),
-        "plan_t0_s": num(p.plan_t0_s), "accel_cmd_ned_mps2": arr(p.accel_cmd_ned_mps2),
-        "solve": None if p.solve is None else {
-            "status": p.solve.status.value, "iterations": int(p.solve.iterations),
-            "solve_time_s": num(p.solve.solve_time_s), "cost": num(p.solve.cost),
-            "path": p.solve.path, "message": p.solve.message},
-        "plan": None if (p.plan is None or not solved) else {
-            "times_s": arr(p.plan.times_s), "states": arr(p.plan.states),
-            "controls": arr(p.plan.controls)},
-    }
+    t, t0, accel = float(p.t_s), float(p.plan_t0_s), floats(p.accel_cmd_ned_mps2)
+    st = p.solve
+    total = t + t0
+    solve = None
+    if st is not None:
+        solve_s, cost = float(st.solve_time_s), float(st.cost)
+        total += solve_s + cost
+        solve = {"status": st.status.value, "iterations": int(st.iterations),
+                 "solve_time_s": solve_s, "cost": cost, "path": st.path, "message": st.message}
+    plan = None
+    try:
+        total += sum(accel)
+        if p.plan is not None and st is not None:
+            times, states, controls = (floats(p.plan.times_s), floats(p.plan.states),
+                                       floats(p.plan.controls))
+            plan = {"times_s": times, "states": states, "controls": controls}
+            total += sum(times) + sum(map(sum, states)) + sum(map(sum, controls))
+        ok = isfinite(total)
+    except TypeError:  # other shapes than vectors and matrices: the general walk decides
+        ok = False
+    d = {"period": period, "t_s": t, "status": p.status.value, "latched": bool(p.latched),
+         "plan_t0_s": t0, "accel_cmd_ned_mps2": accel, "solve": solve, "plan": plan}
+    return d if ok else json_safe(d)
 
 
 def encode_supervisor(period: int, o: SupervisorOutput) -> JsonDict:
     """The supervisor's decision of one period: state, setpoint, events and command results."""
     sp = o.setpoint
-    return {
-        "period": period, "t_s": num(o.t_s), "state": o.state.value,
+    t = float(o.t_s)
+    total = t
+    setpoint = None
+    try:
+        if sp is not None:
+            st, yaw, acc = float(sp.t_s), float(sp.yaw_rad), floats(sp.accel_ned_mps2)
+            pos = None if sp.pos_ned_m is None else floats(sp.pos_ned_m)
+            vel = None if sp.vel_ned_mps is None else floats(sp.vel_ned_mps)
+            setpoint = {"t_s": st, "kind": sp.kind.value, "accel_ned_mps2": acc, "yaw_rad": yaw,
+                        "pos_ned_m": pos, "vel_ned_mps": vel}
+            total += st + yaw + sum(acc) + (0.0 if pos is None else sum(pos)) + (
+                0.0 if vel is None else sum(vel))
+        results = []
+        for c in o.command_results:
+            ct = float(c.t_s)
+            total += ct
+            results.append({"t_s": ct, "command": c.command.value, "accepted": bool(c.accepted),
+                            "refusal": None if c.refusal is None else c.refusal.value,
+                            "pending": bool(c.pending)})
+        ok = isfinite(total)
+    except TypeError:  # other shapes than vectors: the general walk decides
+        ok = False
+    d = {
+        "period": period, "t_s": t, "state": o.state.value,
         "phase": None if o.phase is None else o.phase.value,
-        "setpoint": None if sp is None else {
-            "t_s": num(sp.t_s), "kind": sp.kind.value, "accel_ned_mps2": arr(sp.accel_ned_mps2),
-            "yaw_rad": num(sp.yaw_rad), "pos_ned_m": opt_arr(sp.pos_ned_m),
-            "vel_ned_mps": opt_arr(sp.vel_ned_mps)},
+        "setpoint": setpoint,
         "flags": sorted(f.value for f in o.setpoint_flags),
         "motors_armed": bool(o.motors_armed), "run_planner": bool(o.run_planner),
         "land_pending": bool(o.land_pending),
         "events": [e.value for e in o.events],
-        "command_results": [
-            {"t_s": num(c.t_s), "command": c.command.value, "accepted": bool(c.accepted),
-             "refusal": None if c.refusal is None else c.refusal.value, "pending": bool(c.pending)}
-            for c in o.command_results],
+        "command_results": results,
     }
+    return d if ok else json_safe(d)
 
 
 def encode_transition(period: int, tr: Transition) -> JsonDict:
@@ -245,15 +333,22 @@ def encode_transition(period: int, tr: Transition) -> JsonDict:
 def encode_telemetry(period: int, inp: PipelineInputs, o: SupervisorOutput) -> JsonDict:
     """The vehicle as reported, in the units a person reads (Foxglove plots)."""
     v = inp.vehicle
-    rpy = quat_to_euler(v.q_world_body) if v is not None else (math.nan,) * 3
-    return {
-        "period": period, "t_s": num(inp.t_s), "state": o.state.value,
-        "pos_ned_m": arr(v.pos_ned_m) if v is not None else None,
-        "vel_ned_mps": arr(v.vel_ned_mps) if v is not None else None,
-        "roll_rad": num(rpy[0]), "pitch_rad": num(rpy[1]), "yaw_rad": num(rpy[2]),
+    t = float(inp.t_s)
+    if v is None:
+        pos = vel = None
+        roll = pitch = yaw = math.nan
+    else:  # the state's rotation is cached (the same numbers as quat_to_euler's)
+        roll, pitch, yaw = rot_to_euler(v.R_world_body)
+        pos, vel = floats(v.pos_ned_m), floats(v.vel_ned_mps)
+    d = {
+        "period": period, "t_s": t, "state": o.state.value,
+        "pos_ned_m": pos, "vel_ned_mps": vel,
+        "roll_rad": roll, "pitch_rad": pitch, "yaw_rad": yaw,
         "armed": None if v is None else bool(v.armed), "landed": None if v is None else bool(v.landed),
         "link_ok": bool(inp.link_ok), "camera_ok": bool(inp.camera_ok), "contact": bool(inp.contact),
     }
+    ok = isfinite(t + roll + pitch + yaw) and v is not None and v.is_finite()
+    return d if ok else json_safe(d)
 
 
 # --- JSON Schemas (what Foxglove shows for each channel) ---------------------------------------

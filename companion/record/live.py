@@ -54,6 +54,7 @@ class LiveView:
         except RuntimeError as e:  # foxglove's own error: "Failed to bind port: ..."
             raise LiveViewError(f"live view on ws://{host}:{port}: {e}") from e
         self.host = host
+        recorder.write_at_once()  # clients see each period as it happens, not in batches
         log.info("live view (Foxglove WebSocket) on ws://%s:%d", host, self.port)
 
     @property

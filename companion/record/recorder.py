@@ -31,16 +31,20 @@ Crash safety: MCAP chunks are written whole; the writer finishes the current chu
 it to the OS every ``flush_period_s`` of flight time (and whenever a chunk reaches
 ``chunk_size_bytes``). A process killed with SIGKILL leaves every message up to the last
 finished chunk readable (:mod:`companion.record.reader` reads such a file record by record).
+The messages are encoded and written in batches of ``RecorderOptions.batch_periods`` periods,
+and always before a flush: the file, and what a killed process leaves, are those of a recorder
+writing each call at once.
 """
 
 from __future__ import annotations
 
 import functools
 import math
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from types import TracebackType
-from typing import Literal, Protocol
+from typing import Literal, Protocol, cast
 
 import cv2
 import foxglove
@@ -109,7 +113,7 @@ _JSON_TOPICS = {
 _COMPRESSION: dict[str, MCAPCompression | None] = {
     "lz4": MCAPCompression.Lz4, "zstd": MCAPCompression.Zstd, "none": None}
 _R_ENU_NED = np.array([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])
-_ZERO3 = np.zeros(3)
+_ZERO3 = [0.0, 0.0, 0.0]
 _RED = Color(r=1.0, g=0.2, b=0.2, a=1.0)
 _GREEN = Color(r=0.1, g=1.0, b=0.2, a=1.0)
 
@@ -135,7 +139,17 @@ class RecorderOptions:
     recorder's CPU time than ``zstd`` for a larger file (10 % with 10 Hz images, 60 % without:
     docs/recording.md); ``zstd`` is compressed on one thread, like the rest of the recorder.
     ``tf_rate_hz``: the frame transforms of the 3D view (vehicle, camera, pad, estimate), kept
-    like the images (the same poses are in the JSON topics every period)."""
+    like the images (the same poses are in the JSON topics every period).
+    ``batch_periods``: the messages are encoded and handed to the MCAP writer every
+    ``batch_periods`` periods (and at every flush and at close), in the order of the calls;
+    the file is the same byte for byte, but the work runs with warm caches: in the simulator
+    ≈ a quarter less of the recorder's CPU than one period at a time (docs/results.md, session 5
+    H2). 1 writes each call's messages at once (a live view does: :meth:`FlightRecorder.
+    write_at_once`). Frames are JPEG-encoded at once (the caller may reuse the image); the
+    other arguments are read when their batch is written, so a caller must not change them
+    afterwards (the pipeline's inputs and outputs and the simulator's states are frozen
+    dataclasses with fresh arrays). An error in an argument (a number of a type JSON cannot
+    hold) is raised by the call that writes the batch."""
 
     image_rate_hz: float = 5.0
     tf_rate_hz: float = 20.0
@@ -143,6 +157,7 @@ class RecorderOptions:
     chunk_size_bytes: int = 256 * 1024
     flush_period_s: float = 1.0
     compression: Literal["lz4", "zstd", "none"] = "lz4"
+    batch_periods: int = 50
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.image_rate_hz) and self.image_rate_hz >= 0.0):
@@ -155,6 +170,9 @@ class RecorderOptions:
             raise ValueError(f"chunk_size_bytes must be ≥ 1024, got {self.chunk_size_bytes}")
         if not (math.isfinite(self.flush_period_s) and self.flush_period_s > 0.0):
             raise ValueError(f"flush_period_s must be finite and > 0, got {self.flush_period_s}")
+        if isinstance(self.batch_periods, bool) or not isinstance(self.batch_periods, int) \
+                or self.batch_periods < 1:
+            raise ValueError(f"batch_periods must be an integer ≥ 1, got {self.batch_periods!r}")
         if self.compression not in _COMPRESSION:
             raise ValueError(f"compression must be one of {sorted(_COMPRESSION)}, "
                              f"got {self.compression!r}")
@@ -177,16 +195,25 @@ def _stamp(ns: int) -> Timestamp:
     return Timestamp(ns // 1_000_000_000, ns % 1_000_000_000)
 
 
-def _quat(q_wxyz: NDArray[np.float64] | tuple[float, float, float, float]) -> Quaternion:
-    w, x, y, z = (float(c) for c in q_wxyz)
+def _quat(q_wxyz: NDArray[np.float64] | Sequence[float]) -> Quaternion:
+    w, x, y, z = q_wxyz if type(q_wxyz) is list else codec.floats(q_wxyz)
     return Quaternion(x=x, y=y, z=z, w=w)
 
 
-def _transform(stamp: Timestamp, parent: str, child: str, pos: NDArray[np.float64],
+def _transform(stamp: Timestamp, parent: str, child: str, pos: list[float],
                rotation: Quaternion) -> FrameTransform:
+    """``pos``: the translation's floats (:func:`codec.floats`)."""
     return FrameTransform(timestamp=stamp, parent_frame_id=parent, child_frame_id=child,
-                          translation=Vector3(x=float(pos[0]), y=float(pos[1]), z=float(pos[2])),
-                          rotation=rotation)
+                          translation=Vector3(x=pos[0], y=pos[1], z=pos[2]), rotation=rotation)
+
+
+def _raw_log(ch: foxglove.Channel) -> Callable[[bytes, int], None]:
+    """``ch.log(data, log_time=ns)`` for JSON bytes: the SDK's native channel when the wrapper
+    has one (the wrapper only tests the message's type and forwards), else the wrapper."""
+    base = getattr(ch, "base", None)
+    if base is not None and callable(getattr(base, "log", None)):
+        return cast(Callable[[bytes, int], None], base.log)
+    return lambda data, ns: ch.log(data, log_time=ns)
 
 
 def _yaw_quat(yaw_rad: float) -> Quaternion:
@@ -244,6 +271,9 @@ class FlightRecorder:
                                        data=codec.dumps(codec.SCHEMAS[name])))
             for topic, name in _JSON_TOPICS.items()
         }
+        # each JSON topic's log(bytes, log_time_ns): the channel's own, below foxglove's
+        # Python wrapper when it has one (≈ 20 % of the log call; docs/results.md, H2)
+        self._logs = {topic: _raw_log(ch) for topic, ch in self._json.items()}
         self._image = CompressedImageChannel(TOPIC_IMAGE, context=self._ctx)
         self._calibration = CameraCalibrationChannel(TOPIC_CALIBRATION, context=self._ctx)
         self._annotations = ImageAnnotationsChannel(TOPIC_ANNOTATIONS, context=self._ctx)
@@ -251,6 +281,7 @@ class FlightRecorder:
         # what does not change during a flight, built once
         self._q_enu_ned = _quat(rot_to_quat(_R_ENU_NED))
         self._q_body_cam = _quat(rot_to_quat(self.camera.R_body_cam))
+        self._t_body_cam = codec.floats(self.camera.t_body_cam_m)
         c = self.camera
         self._calib = functools.partial(
             CameraCalibration, frame_id="camera", width=c.width_px, height=c.height_px,
@@ -261,7 +292,10 @@ class FlightRecorder:
         self.images = 0
         self._last_image_t_s = -math.inf
         self._last_tf_t_s = -math.inf
-        self._tf_now = False  # whether this period's transforms were written (truth follows)
+        self._tf_now = False  # whether this period's transforms are written (truth follows)
+        self._batch = self.options.batch_periods
+        self._pending: list[tuple[Callable[..., None], tuple[object, ...]]] = []
+        self._pending_periods = 0
         self._last_flush_t_s: float | None = None
         self._closed = False
 
@@ -281,21 +315,44 @@ class FlightRecorder:
 
     def close(self) -> None:
         if not self._closed:
-            self._closed = True
-            if self._writer is not None:
-                self._writer.close()
+            try:
+                self._write_pending()
+            finally:
+                self._closed = True
+                if self._writer is not None:
+                    self._writer.close()
 
     def flush(self) -> None:
-        """Finish the current chunk and hand it to the OS (a kill after this loses nothing)."""
+        """Write what is pending, finish the current chunk and hand it to the OS (a kill after
+        this loses nothing)."""
+        self._write_pending()
         if self._writer is not None:
             self._writer.flush()
 
+    def write_at_once(self) -> None:
+        """From now on every call's messages are written at once (``batch_periods`` 1): for a
+        live view, whose clients should see each period as it happens."""
+        self._write_pending()
+        self._batch = 1
+
+    def _write_pending(self) -> None:
+        pending, self._pending, self._pending_periods = self._pending, [], 0
+        for write, args in pending:
+            write(*args)
+
+    def _defer(self, write: Callable[..., None], args: tuple[object, ...]) -> None:
+        if self._batch == 1:
+            write(*args)
+            return
+        self._pending.append((write, args))
+        if len(self._pending) >= 4 * self._batch:  # a caller without periods (truth, frames)
+            self._write_pending()
+
     # -- what the runner calls --
 
-    def _log(self, topic: str, msg: codec.JsonDict, ns: int) -> None:
+    def _check_open(self) -> None:
         if self._closed:
             raise RuntimeError(f"{self.path}: the flight recorder is closed")
-        self._json[topic].log(codec.dumps(msg), log_time=ns)
 
     @property
     def _current(self) -> int:
@@ -303,64 +360,84 @@ class FlightRecorder:
 
     def period(self, inputs: PipelineInputs, output: PipelineOutput) -> None:
         """One pipeline step: its inputs (lossless) and every stage's output."""
+        self._check_open()
         k = self.periods
         self.periods += 1
         t = inputs.t_s
         ns = log_time_ns(t)  # once: every message of the period has this log time
-        self._log(TOPIC_INPUTS, codec.encode_inputs(k, inputs), ns)
-        for d in inputs.detections:
-            self._log(TOPIC_DETECTIONS, {"period": k, **codec.encode_detections(d)}, ns)
-        self._log(TOPIC_ESTIMATE, codec.encode_estimate(k, t, output.estimate, output.bank), ns)
-        if output.planner is not None:
-            self._log(TOPIC_PLAN, codec.encode_plan(k, output.planner), ns)
-        for tr in output.supervisor.transitions:
-            self._log(TOPIC_TRANSITIONS, codec.encode_transition(k, tr), ns)
-        # the setpoint last of the period's own messages: a period whose setpoint is in the
-        # file is complete (messages reach the file in order), the reader's rule for a cut file
-        self._log(TOPIC_SETPOINT, codec.encode_supervisor(k, output.supervisor), ns)
-        self._log(TOPIC_TELEMETRY, codec.encode_telemetry(k, inputs, output.supervisor), ns)
         self._tf_now = t - self._last_tf_t_s >= 1.0 / self.options.tf_rate_hz - 1e-9
         if self._tf_now:
             self._last_tf_t_s = t
-            self._transforms(ns, inputs.vehicle, output.estimate)
+        self._defer(self._write_period, (k, ns, self._tf_now, inputs, output))
+        self._pending_periods += 1
         if self._last_flush_t_s is None:
             self._last_flush_t_s = t
         elif t - self._last_flush_t_s >= self.options.flush_period_s:
             self.flush()
             self._last_flush_t_s = t
+        if self._pending_periods >= self._batch:
+            self._write_pending()
+
+    def _write_period(self, k: int, ns: int, tf_now: bool, inputs: PipelineInputs,
+                      output: PipelineOutput) -> None:
+        t = inputs.t_s
+        logs, dumps, sup = self._logs, codec.dumps, output.supervisor
+        logs[TOPIC_INPUTS](dumps(codec.encode_inputs(k, inputs)), ns)
+        for d in inputs.detections:
+            logs[TOPIC_DETECTIONS](dumps(codec.encode_detections(d, period=k)), ns)
+        logs[TOPIC_ESTIMATE](dumps(codec.encode_estimate(k, t, output.estimate, output.bank)), ns)
+        if output.planner is not None:
+            logs[TOPIC_PLAN](dumps(codec.encode_plan(k, output.planner)), ns)
+        for tr in sup.transitions:
+            logs[TOPIC_TRANSITIONS](dumps(codec.encode_transition(k, tr)), ns)
+        # the setpoint last of the period's own messages: a period whose setpoint is in the
+        # file is complete (messages reach the file in order), the reader's rule for a cut file
+        logs[TOPIC_SETPOINT](dumps(codec.encode_supervisor(k, sup)), ns)
+        logs[TOPIC_TELEMETRY](dumps(codec.encode_telemetry(k, inputs, sup)), ns)
+        if tf_now:
+            self._transforms(ns, inputs.vehicle, output.estimate)
 
     def _transforms(self, ns: int, vehicle: VehicleState | None,
                     est: TargetEstimate | None) -> None:
         stamp = _stamp(ns)
         tfs = [_transform(stamp, "map", "world", _ZERO3, self._q_enu_ned)]
         if vehicle is not None and vehicle.is_finite():
-            tfs.append(_transform(stamp, "world", "vehicle", vehicle.pos_ned_m,
+            tfs.append(_transform(stamp, "world", "vehicle", codec.floats(vehicle.pos_ned_m),
                                   _quat(vehicle.q_world_body)))
-            tfs.append(_transform(stamp, "vehicle", "camera", self.camera.t_body_cam_m,
-                                  self._q_body_cam))
-        if est is not None and np.all(np.isfinite(est.pos_ned_m)) and math.isfinite(est.heading_rad):
-            tfs.append(_transform(stamp, "world", "pad_estimate", est.pos_ned_m,
-                                  _yaw_quat(est.heading_rad)))
+            tfs.append(_transform(stamp, "vehicle", "camera", self._t_body_cam, self._q_body_cam))
+        if est is not None:
+            pos = codec.floats(est.pos_ned_m)
+            if all(map(math.isfinite, pos)) and math.isfinite(est.heading_rad):
+                tfs.append(_transform(stamp, "world", "pad_estimate", pos,
+                                      _yaw_quat(est.heading_rad)))
         self._tf.log(FrameTransforms(transforms=tfs), log_time=ns)
 
     def truth(self, t_s: float, vehicle: VehicleState, pad: PadTruthLike) -> None:
         """The simulator's true vehicle and pad at ``t_s`` (after the current period's step)."""
-        ns = log_time_ns(t_s)
-        stamp = _stamp(ns)
-        self._log(TOPIC_TRUTH, {
-            "period": self._current, "t_s": codec.num(t_s),
-            "vehicle": {"pos_ned_m": codec.arr(vehicle.pos_ned_m),
-                        "vel_ned_mps": codec.arr(vehicle.vel_ned_mps),
-                        "q_world_body": codec.arr(vehicle.q_world_body)},
-            "pad": {"pos_ned_m": codec.arr(pad.pos_ned_m), "vel_ned_mps": codec.arr(pad.vel_ned_mps),
-                    "yaw_rad": codec.num(pad.yaw_rad)},
-        }, ns)
-        if not self._tf_now:
+        self._check_open()
+        self._defer(self._write_truth, (self._current, log_time_ns(t_s), self._tf_now, t_s,
+                                        vehicle, pad))
+
+    def _write_truth(self, k: int, ns: int, tf_now: bool, t_s: float, vehicle: VehicleState,
+                     pad: PadTruthLike) -> None:
+        f = codec.floats
+        t, yaw = float(t_s), float(pad.yaw_rad)
+        vp, vv, vq = f(vehicle.pos_ned_m), f(vehicle.vel_ned_mps), f(vehicle.q_world_body)
+        pp, pv = f(pad.pos_ned_m), f(pad.vel_ned_mps)
+        msg = {"period": k, "t_s": t,
+               "vehicle": {"pos_ned_m": vp, "vel_ned_mps": vv, "q_world_body": vq},
+               "pad": {"pos_ned_m": pp, "vel_ned_mps": pv, "yaw_rad": yaw}}
+        try:  # one check of every number (codec.floats)
+            ok = vehicle.is_finite() and math.isfinite(t + yaw + sum(pp) + sum(pv))
+        except TypeError:  # not vectors: the general walk decides
+            ok = False
+        self._logs[TOPIC_TRUTH](codec.dumps(msg if ok else codec.json_safe(msg)), ns)
+        if not tf_now:
             return
+        stamp = _stamp(ns)
         self._tf.log(FrameTransforms(transforms=[
-            _transform(stamp, "world", "pad", np.asarray(pad.pos_ned_m), _yaw_quat(pad.yaw_rad)),
-            _transform(stamp, "world", "vehicle_true", np.asarray(vehicle.pos_ned_m),
-                       _quat(vehicle.q_world_body)),
+            _transform(stamp, "world", "pad", pp, _yaw_quat(yaw)),
+            _transform(stamp, "world", "vehicle_true", vp, _quat(vq)),
         ]), log_time=ns)
 
     def wants_image(self, t_s: float) -> bool:
@@ -377,10 +454,17 @@ class FlightRecorder:
         ok, jpeg = cv2.imencode(".jpg", image, [cv2.IMWRITE_JPEG_QUALITY, self.options.jpeg_quality])
         if not ok:
             raise ValueError(f"frame {detections.frame_id}: cannot encode the image as JPEG")
-        self._last_image_t_s = t_s
+        self._check_open()
         ns = log_time_ns(t_s)
+        self._last_image_t_s = t_s
+        self.images += 1
+        self._defer(self._write_frame, (ns, jpeg.tobytes(), detections, estimate, vehicle))
+        return True
+
+    def _write_frame(self, ns: int, jpeg: bytes, detections: Detections,
+                     estimate: TargetEstimate | None, vehicle: VehicleState | None) -> None:
         stamp = _stamp(ns)
-        self._image.log(CompressedImage(timestamp=stamp, frame_id="camera", data=jpeg.tobytes(),
+        self._image.log(CompressedImage(timestamp=stamp, frame_id="camera", data=jpeg,
                                         format="jpeg"), log_time=ns)
         c = self.camera
         self._calibration.log(self._calib(timestamp=stamp), log_time=ns)
@@ -400,5 +484,3 @@ class FlightRecorder:
                     fill_color=Color(r=0.0, g=0.0, b=0.0, a=0.0)))
         self._annotations.log(ImageAnnotations(timestamp=stamp, circles=circles, points=boxes),
                               log_time=ns)
-        self.images += 1
-        return True
