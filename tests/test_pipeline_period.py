@@ -27,6 +27,7 @@ from companion.planning.problem import PlanStatus
 from companion.planning.receding import PlannerOutput, PlannerStatus, TargetPrediction, clamp_accel
 from companion.profile import Profile, load_named_profile
 from companion.tracking.bank import EKFBank, TargetEstimate
+from companion.tracking.ekf import position_std_m
 from companion.tracking.montecarlo import tracker_profile
 from companion.tracking.synth import ctrv_truth, scenario
 
@@ -69,13 +70,46 @@ def test_the_bank_predicts_now_as_its_step_did_and_as_a_fresh_estimate(paper: Pr
         for est in out.tracks:  # every track's estimate is the plain _estimate's
             tr = next(t for t in bank._tracks if t.track_id == est.track_id)
             assert _same(est, bank._estimate(tr, ev.t_s))
+            assert _same(est, _reference_estimate(bank, tr, ev.t_s))
         if now is not None:
             with_primary += 1
             # another time is predicted afresh, and predicting changes nothing
             later = bank.predict(ev.t_s + 1.0)
             assert later is not None and later.t_s == ev.t_s + 1.0
             assert bank.predict(ev.t_s) is now
+            tr = next(t for t in bank._tracks if t.track_id == now.track_id)
+            assert _same(later, _reference_estimate(bank, tr, ev.t_s + 1.0))
+            assert out.confident == (now.confirmed and now.position_std_m
+                                     <= bank.cfg.confident_position_std_m)
+            # the motion alone: the same numbers as the estimate's, now and later
+            for t, e in ((ev.t_s, now), (ev.t_s + 1.0, later), (ev.t_s - 0.05, None)):
+                m = bank.predict_motion(t)
+                e = bank.predict(t) if e is None else e
+                assert m is not None and e is not None and m.t_s == t
+                assert _same(m.pos_ned_m, e.pos_ned_m) and _same(m.vel_ned_mps, e.vel_ned_mps)
+                assert m.since_update_s == e.since_update_s
+        else:
+            assert bank.predict_motion(ev.t_s) is None
     assert steps > 50 and with_primary > 20
+
+
+def _reference_estimate(bank: EKFBank, tr: Any, t_s: float) -> TargetEstimate:
+    """EKFBank._estimate as written in session 4: the prior's arrays, then the estimate."""
+    x_a, P = tr.prior(t_s, bank.kernel)
+    x = x_a.tolist()
+    n = len(x)
+    psi = (x[2] + math.pi) % (2.0 * math.pi) - math.pi
+    speed = x[3] if n > 3 else bank._known_speed_mps
+    confirmed = tr.n_updates >= bank._confirm_updates
+    std = position_std_m(P)
+    conf = min(1.0, bank._confident_std_m / std) if confirmed and std > 0 else 0.0
+    return TargetEstimate(
+        t_s=t_s, pos_ned_m=np.array([x[0], x[1], bank.pad_down_m]),
+        vel_ned_mps=np.array([speed * math.cos(psi), speed * math.sin(psi), 0.0]),
+        heading_rad=psi, speed_mps=speed, turn_rate_radps=x[4] if n > 4 else 0.0,
+        covariance=0.5 * (P + P.T), state_names=bank._state_names, track_id=tr.track_id,
+        age_s=t_s - tr.created_t_s, since_update_s=t_s - tr.last_update_t_s, confidence=conf,
+        confirmed=confirmed, accel_mps2=x[5] if n > 5 else 0.0)
 
 
 def test_a_step_back_in_time_does_not_serve_the_newer_estimate(paper: Profile) -> None:
@@ -358,3 +392,211 @@ def test_the_pose_history_interpolates_and_extrapolates_as_the_array_code(
         got = hist.at(t)
         pos, R = _reference_pose_at(states, t)
         assert _same(got.pos_ned_m, pos) and _same(got.R_world_body, R)
+
+
+# --- session 5: the pipeline's and the simulator's per-period glue on floats -----------------
+
+
+def _uneven_plan(rng: np.random.Generator, n: int, read_only: bool) -> Plan:
+    times = np.concatenate([[0.0], np.cumsum(rng.uniform(0.005, 0.05, n))])
+    plan = Plan(rng.normal(size=(6, n + 1)), rng.normal(size=(3, n)), times, 1.0, 3,
+                PlanStatus.CONVERGED, 0.0, "test")
+    if read_only:
+        for a in (plan.times_s, plan.states, plan.controls):
+            a.setflags(write=False)
+    return plan
+
+
+def test_a_plans_columns_sample_as_the_array_code() -> None:
+    rng = np.random.default_rng(11)
+    for read_only in (True, False):
+        plan = _uneven_plan(rng, 30, read_only)
+        cols = sup._PlanColumns.of(plan)
+        assert (cols is not None) is read_only  # a writeable plan is read through NumPy
+        if cols is None:
+            continue
+        times = plan.times_s
+        taus = [*rng.uniform(-0.1, float(times[-1]) + 0.1, 300), *(times - 1e-6), *times,
+                -0.0, float(times[-1]), math.nextafter(float(times[-1]), -math.inf)]
+        out = _Out(1.0, True, False, 2.0, plan)
+        for tau in taus:
+            t = 2.0 + float(tau)
+            ref = sup._sample_plan(out, t, SetpointKind.PVA, 0.0)
+            got = cols.sample(t - 2.0)
+            if ref is None:
+                assert got is None
+                continue
+            assert got is not None and ref.pos_ned_m is not None and ref.vel_ned_mps is not None
+            assert _same(np.array(got[0]), ref.accel_ned_mps2)
+            assert _same(np.array(got[1]), np.concatenate([ref.pos_ned_m, ref.vel_ned_mps]))
+    # times that do not increase, or numbers that are not finite: not taken as columns
+    for bad in ("repeat", "nan"):
+        plan = _uneven_plan(rng, 10, False)
+        if bad == "repeat":
+            plan.times_s[4] = plan.times_s[3]
+        else:
+            plan.controls[1, 2] = math.nan
+        for a in (plan.times_s, plan.states, plan.controls):
+            a.setflags(write=False)
+        assert sup._PlanColumns.of(plan) is None
+
+
+@pytest.mark.parametrize("kind", [SetpointKind.ACCELERATION, SetpointKind.PVA])
+@pytest.mark.parametrize("state", [sup.State.APPROACH, sup.State.FINAL])
+def test_following_a_plan_on_floats_is_the_array_code(paper: Profile, kind: SetpointKind,
+                                                      state: sup.State) -> None:
+    """_follow_plan with a read-only plan (floats) and with the same plan writeable (the
+    NumPy code): the same setpoints to the bit, the latch's shift in final included."""
+    rng = np.random.default_rng(3)
+    base = _uneven_plan(rng, 40, False)
+    runs = []
+    for read_only in (True, False):
+        plan = Plan(base.states.copy(), base.controls.copy(), base.times_s.copy(), 1.0, 3,
+                    PlanStatus.CONVERGED, 0.0, "test")
+        if read_only:
+            for a in (plan.states, plan.controls, plan.times_s):
+                a.setflags(write=False)
+        s = Supervisor(paper, start=StartMode.HOVER)
+        s.state, s._kind = state, kind
+        s._latch_pad = (np.array([0.4, -0.2, -0.3]), np.array([0.3, 0.1, 0.0]),
+                        np.array([0.05, -0.02, 0.0]), 0.2)
+        out = PlannerOutput(0.1, np.zeros(3), PlannerStatus.FOLLOWING, True, plan, 0.1, None)
+        sps = []
+        r = np.random.default_rng(4)
+        for k in range(120):
+            t = 0.1 + 0.01 * k
+            s._last_pad = TargetEstimate(t - 0.02, r.normal(size=3), r.normal(size=3), 0.3, 0.3,
+                                         0.0, np.eye(3) * 1e-4, ("north_m", "east_m", "heading_rad"),
+                                         1, 3.0, 0.0, 1.0, True)
+            v = VehicleState(t, r.normal(size=3), r.normal(size=3), np.array([1.0, 0, 0, 0]))
+            sps.append(s._follow_plan(out, v, t, 0.25))
+        runs.append(sps)
+    assert sum(sp is not None for sp in runs[0]) > 50 and runs[0][-1] is None
+    assert all(_same(a, b) for a, b in zip(*runs, strict=True))
+
+
+def _reference_pad_now(est: TargetEstimate, t_s: float) -> np.ndarray:
+    vel = np.asarray(est.vel_ned_mps, dtype=np.float64)
+    return np.asarray(est.pos_ned_m, dtype=np.float64) + vel * max(0.0, t_s - est.t_s)
+
+
+def _reference_would_miss(s: Supervisor, vehicle: VehicleState, pad: Any) -> bool:
+    from companion.geometry import rot_z
+
+    height_m = float(pad.pos_ned_m[2] - vehicle.pos_ned_m[2])
+    descent_mps = float(vehicle.vel_ned_mps[2] - pad.vel_ned_mps[2])
+    if height_m >= s._cfg.no_pad_check_height_m or descent_mps <= 0.0:
+        return False
+    t_touch = min(max(0.0, height_m) / descent_mps, s._cfg.no_pad_check_horizon_s)
+    rel = (vehicle.pos_ned_m - pad.pos_ned_m) + (vehicle.vel_ned_mps - pad.vel_ned_mps) * t_touch
+    rel_pad = rot_z(pad.heading_rad).T @ rel
+    return bool(abs(rel_pad[0]) > 0.5 * s.profile.pad.platform_length_m
+                or abs(rel_pad[1]) > 0.5 * s.profile.pad.platform_width_m)
+
+
+def test_the_pad_now_and_the_miss_check_are_the_array_code(paper: Profile) -> None:
+    s = Supervisor(paper, start=StartMode.HOVER)
+    rng = np.random.default_rng(8)
+    misses = 0
+    for k in range(400):
+        t = 0.01 * k
+        scale = 10.0 ** rng.uniform(-3, 1)
+        est = TargetEstimate(t - rng.uniform(-0.05, 0.2), scale * rng.normal(size=3),
+                             scale * rng.normal(size=3), rng.uniform(-3, 3), 0.3, 0.0,
+                             np.eye(3) * 1e-4, ("north_m", "east_m", "heading_rad"), 1, 3.0, 0.0,
+                             1.0, True)
+        s._last_pad = est
+        pad = s._pad_now(t)
+        assert pad is not None and _same(pad.pos_ned_m, _reference_pad_now(est, t))
+        v = VehicleState(t, pad.pos_ned_m + rng.normal(0, 0.3, 3) - [0, 0, rng.uniform(0, 1)],
+                         rng.normal(0, 1, 3), np.array([1.0, 0, 0, 0]))
+        got = s._would_miss_platform(v, pad)
+        assert got is _reference_would_miss(s, v, pad)
+        misses += got
+    assert 0 < misses < 400
+
+
+def test_the_estimates_position_sigma_is_the_array_code() -> None:
+    rng = np.random.default_rng(9)
+    for n in (2, 3, 5, 6):
+        for dtype in (np.float64, np.float32, np.int64):
+            A = rng.normal(size=(n, n))
+            c = (A @ A.T * 3).astype(dtype)
+            est = TargetEstimate(0.0, np.zeros(3), np.zeros(3), 0.0, 0.0, 0.0, c, (), 1, 0.0,
+                                 0.0, 1.0, True)
+            ref = np.asarray(c, dtype=np.float64)
+            a, d, b = float(ref[0, 0]), float(ref[1, 1]), 0.5 * float(ref[0, 1] + ref[1, 0])
+            want = math.sqrt(max(0.0, 0.5 * (a + d) + math.hypot(0.5 * (a - d), b)))
+            assert sup.position_std_m(est) == want
+    flat = TargetEstimate(0.0, np.zeros(3), np.zeros(3), 0.0, 0.0, 0.0, np.zeros(3), (), 1, 0.0,
+                          0.0, 1.0, True)
+    assert sup.position_std_m(flat) == math.inf
+
+
+_coords = st.one_of(st.floats(-5.0, 5.0), st.sampled_from([math.nan, math.inf, -math.inf, 0.0,
+                                                            -0.0, 0.05, 1e-300]))
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.tuples(_coords, _coords, _coords))
+def test_a_pixel_in_view_is_the_cameras_projection(paper: Profile,
+                                                   p: tuple[float, float, float]) -> None:
+    from companion.geometry import PinholeCamera
+    from companion.mission.pipeline import pixel_in_view
+
+    cam = PinholeCamera.from_config(paper.camera)
+    assert not cam.has_distortion
+    p_cam = np.array(p)
+    want = None
+    if not p_cam[2] <= 0.05:
+        with np.errstate(all="ignore"):
+            uv = cam.project(p_cam)
+        if cam.in_image(uv):
+            want = (float(uv[0]), float(uv[1]))
+    assert pixel_in_view(cam, p_cam) == want
+    # the image's border pixels, exactly
+    for u, v in ((-0.5, -0.5), (cam.width_px - 0.5, cam.height_px - 0.5)):
+        q = np.array([(u - cam.cx) / cam.fx, (v - cam.cy) / cam.fy, 1.0])
+        with np.errstate(all="ignore"):
+            uv = cam.project(q)
+        assert (pixel_in_view(cam, q) is not None) == bool(cam.in_image(uv))
+
+
+def test_the_world_reports_the_platform_at_each_steps_end_and_frames_see_the_same(
+        paper: Profile) -> None:
+    """World._platform_at keeps the last state it made: every step's platform is the
+    platform's state at the step's end, and a frame captured at a step's start is drawn with
+    the state of that time (the same doubles as a fresh call)."""
+    from companion.sim.platform import Platform
+    from companion.sim.render import Renderer
+    from companion.sim.run import DEFAULT_SENSORS, world_config
+    from companion.sim.scenario import load_scenario, load_scenario_profile
+    from companion.sim.world import World
+
+    sc = load_scenario("paper_unconstrained")
+    prof = sc.apply_to(load_scenario_profile(sc, "paper_unconstrained"))
+    world = World(prof, world_config(sc, prof, DEFAULT_SENSORS), sc.seed, render=True,
+                  lazy_frames=True)
+    fresh = Platform(sc.platform, prof.pad.platform_height_m, np.random.default_rng(0))
+    seen: list[tuple[float, Any]] = []
+    assert isinstance(world.renderer, Renderer)
+    real = world.renderer.render
+
+    def spy(*args: Any, **kw: Any) -> Any:
+        seen.append((kw["t_s"], args[2]))
+        return real(*args, **kw)
+
+    world.renderer.render = spy  # type: ignore[method-assign]
+    t = world.t_s
+    for _ in range(12):
+        ws = world.step(None, t)
+        t = ws.t_s
+        want = fresh.state(t)
+        assert _same(ws.platform, want)
+        for f in ws.frames:
+            f.region_image((0, 0, 8, 8))  # draws it
+    assert len(seen) >= 4
+    for t_f, pos in seen:
+        assert _same(pos, fresh.state(t_f).pos_ned_m)
+    p = world._platform_at(0.5)
+    assert world._platform_at(0.5) is p and world._platform_at(0.51) is not p

@@ -83,6 +83,7 @@ def test_a_fresh_track_is_searched_around_and_the_whole_frame_every_50th() -> No
     stale = SimpleNamespace(pos_ned_m=np.array([0.0, 0.0, -0.1]), since_update_s=1.0)
     for est, every in ((fresh, 50), (stale, 1), (None, 1)):
         pipe.bank = SimpleNamespace(predict=lambda t_s, est=est: est,  # type: ignore[assignment]
+                                    predict_motion=lambda t_s, est=est: est,
                                     poses=pipe.bank.poses)  # empty: the given pose is used
         gates = [pipe.detect_gate(k * 0.02, k, above) for k in range(200)]
         assert [k for k, g in enumerate(gates) if g.predicted_px is None] == list(range(0, 200, every))
@@ -107,7 +108,8 @@ def test_the_region_is_predicted_from_the_pose_at_the_frames_capture() -> None:
     fresh = SimpleNamespace(pos_ned_m=np.array([0.0, 0.0, -0.1]), since_update_s=0.0)
     real = pipe.bank
     assert real.add_pose(level) and real.add_pose(rolled)
-    pipe.bank = SimpleNamespace(predict=lambda t_s: fresh, poses=real.poses)  # type: ignore[assignment]
+    pipe.bank = SimpleNamespace(predict=lambda t_s: fresh,  # type: ignore[assignment]
+                                predict_motion=lambda t_s: fresh, poses=real.poses)
     u, v = pipe.detect_gate(0.0, 1, rolled).predicted_px or (math.nan, math.nan)
     assert abs(u - 319.5) < 0.5 and abs(v - 239.5) < 0.5  # straight below, as it was at 0.0 s
     u_now, _ = pipe.detect_gate(0.05, 1, rolled).predicted_px or (math.nan, math.nan)
@@ -124,6 +126,7 @@ def test_with_no_track_the_previous_lone_detection_is_searched_around() -> None:
     assert profile.detector.untracked_full_search_every_frames == 5
     pipe = LandingPipeline(profile, start=StartMode.HOVER)
     pipe.bank = SimpleNamespace(predict=lambda t_s: None, add_pose=lambda v: None,  # type: ignore[assignment]
+                                predict_motion=lambda t_s: None,
                                 step=lambda d, t_s: None, poses=pipe.bank.poses)
     z = np.zeros(3)
     above = VehicleState(0.0, np.array([0.0, 0.0, -3.1]), z, np.array([1.0, 0.0, 0.0, 0.0]), z,
@@ -147,7 +150,8 @@ def test_with_no_track_the_previous_lone_detection_is_searched_around() -> None:
     assert pipe.detect_gate(0.02, 1, above).predicted_px == (300.0, 100.0)
     # a fresh track's prediction takes precedence over the lone detection
     fresh = SimpleNamespace(pos_ned_m=np.array([0.0, 0.0, -0.1]), since_update_s=0.0)
-    pipe.bank = SimpleNamespace(predict=lambda t_s: fresh, poses=pipe.bank.poses)  # type: ignore[assignment]
+    pipe.bank = SimpleNamespace(predict=lambda t_s: fresh,  # type: ignore[assignment]
+                                predict_motion=lambda t_s: fresh, poses=pipe.bank.poses)
     u, v = pipe.detect_gate(0.02, 1, above).predicted_px or (math.nan, math.nan)
     assert abs(u - 319.5) < 1.0 and abs(v - 239.5) < 1.0
     # 1: the whole frame every frame with no track (the behaviour before session 3's cut)
@@ -155,6 +159,6 @@ def test_with_no_track_the_previous_lone_detection_is_searched_around() -> None:
         update={"untracked_full_search_every_frames": 1})})
     pipe = LandingPipeline(profile1, start=StartMode.HOVER)
     pipe.bank = SimpleNamespace(predict=lambda t_s: None, add_pose=lambda v: None,  # type: ignore[assignment]
-                                step=lambda d, t_s: None)
+                                predict_motion=lambda t_s: None, step=lambda d, t_s: None)
     seen(0.0, (100.0, 200.0))
     assert all(pipe.detect_gate(0.015 * k, k, above).predicted_px is None for k in range(1, 12))

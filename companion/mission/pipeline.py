@@ -77,6 +77,27 @@ def camera_height_above_pad_m(state: VehicleState, camera: PinholeCamera,
     return h if h > 0.05 else None
 
 
+def pixel_in_view(camera: PinholeCamera, p_cam: NDArray[np.float64]) -> tuple[float, float] | None:
+    """The pixel of a camera-frame point (eq. 4) when it is more than 5 cm in front of the
+    camera and inside the image, else None. Without lens distortion on floats: the operations
+    of ``PinholeCamera.project`` and ``in_image``, without their NumPy calls (NaN fails every
+    comparison there as here)."""
+    if not camera.has_distortion and type(p_cam) is np.ndarray and p_cam.shape == (3,):
+        x, y, z = p_cam.tolist()
+        if z <= 0.05:
+            return None
+        u, v = camera.fx * (x / z) + camera.cx, camera.fy * (y / z) + camera.cy
+        if not (-0.5 <= u <= camera.width_px - 0.5 and -0.5 <= v <= camera.height_px - 0.5):
+            return None
+        return u, v
+    if p_cam[2] <= 0.05:
+        return None
+    uv = camera.project(p_cam)
+    if not camera.in_image(uv):
+        return None
+    return float(uv[0]), float(uv[1])
+
+
 def speed_change_decayed(change: tuple[NDArray[np.float64], NDArray[np.float64]], horizon_s: float,
                          decay_s: float | None) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """The constant-acceleration speed change (½ a t², a t) over ``horizon_s`` turned into
@@ -159,7 +180,7 @@ class LandingPipeline:
         tracker measures frames with), ``vehicle`` when the history does not cover ``t_s``. A
         frame arrives the camera's latency after it was taken: the newest pose would move the
         search region by the attitude change since (0.3 pad sizes at 50 ms, docs/results.md)."""
-        est = self.bank.predict(t_s)
+        est = self.bank.predict_motion(t_s)
         if est is None or est.since_update_s > self.profile.detector.roi_max_track_age_s:
             return None
         try:
@@ -167,13 +188,7 @@ class LandingPipeline:
             pos, R_wb = pose.pos_ned_m, pose.R_world_body
         except PoseError:
             pos, R_wb = vehicle.pos_ned_m, vehicle.R_world_body
-        p_cam = self.camera.world_to_cam(est.pos_ned_m, pos, R_wb)
-        if p_cam[2] <= 0.05:
-            return None
-        uv = self.camera.project(p_cam)
-        if not self.camera.in_image(uv):
-            return None
-        return float(uv[0]), float(uv[1])
+        return pixel_in_view(self.camera, self.camera.world_to_cam(est.pos_ned_m, pos, R_wb))
 
     def prediction(self, t_s: float, now: TargetEstimate | None = None) -> TargetPrediction | None:
         """Eq. (20): the pad now and at t_s + t_f, from the primary track; the final point
@@ -183,7 +198,7 @@ class LandingPipeline:
         bank's prediction to ``t_s`` when the caller has it already (the same estimate)."""
         horizon_s = self.profile.planner.horizon_s
         now = self.bank.predict(t_s) if now is None else now
-        final = self.bank.predict(t_s + horizon_s)
+        final = self.bank.predict_motion(t_s + horizon_s)
         if now is None or final is None:
             return None
         # a tracker with the acceleration state predicts the speed change itself (Singer decay)

@@ -14,11 +14,13 @@ docs/supervisor.md.
 
 from __future__ import annotations
 
+import bisect
+import itertools
 import math
 from dataclasses import dataclass
 from enum import Enum
 from functools import cached_property
-from typing import Protocol
+from typing import Literal, Protocol
 
 import numpy as np
 from numpy.typing import NDArray
@@ -29,6 +31,7 @@ from companion.control.setpoint import (
     Setpoint,
     SetpointKind,
     clamp_setpoint,
+    floats3,
     limit_norm,
 )
 from companion.geometry import PinholeCamera, quat_to_euler, rot_z
@@ -205,10 +208,13 @@ def estimate_usable(est: TargetEstimateLike | None) -> bool:
 
 def position_std_m(est: TargetEstimateLike) -> float:
     """√ of the largest eigenvalue of the horizontal position covariance (closed form, 2×2)."""
-    c = np.asarray(est.covariance, dtype=np.float64)
+    c = est.covariance
+    if not (type(c) is np.ndarray and c.dtype == np.float64):
+        c = np.asarray(c, dtype=np.float64)
     if c.ndim != 2 or c.shape[0] < 2 or c.shape[1] < 2:
         return math.inf
-    a, d, b = float(c[0, 0]), float(c[1, 1]), 0.5 * float(c[0, 1] + c[1, 0])
+    (a, b0), (b1, d) = c[:2, :2].tolist()  # (one NumPy call instead of four)
+    b = 0.5 * (b0 + b1)
     largest = 0.5 * (a + d) + math.hypot(0.5 * (a - d), b)
     return math.sqrt(max(0.0, largest))
 
@@ -321,6 +327,8 @@ class Supervisor:
                                          c.pad_speed_change_filter_s)
         self._pva_kp = np.asarray(c.pva_kp)  # (built once: the profile does not change)
         self._pva_kd = np.asarray(c.pva_kd)
+        self._pva_kp_f, self._pva_kd_f = self._pva_kp.tolist(), self._pva_kd.tolist()
+        self._columns: _PlanColumns | None = None  # the plan being followed, as floats
         af = profile.airframe
         self._drag_per_kg = (np.asarray(af.linear_drag_n_per_mps, dtype=np.float64) / af.mass_kg
                              if c.drag_feedforward else None)
@@ -549,7 +557,7 @@ class Supervisor:
         found |= self._plan_events(inputs.plan, t_s)
 
         if vehicle is not None:
-            z, speed = float(vehicle.pos_ned_m[2]), math.hypot(*map(float, vehicle.vel_ned_mps))
+            z, speed = float(vehicle.pos_ned_m[2]), math.hypot(*floats3(vehicle.vel_ned_mps))
             settled = speed <= cfg.settled_speed_mps
             tol = cfg.takeoff_tolerance_m
             if self.state is State.TAKEOFF and settled and abs(
@@ -562,6 +570,8 @@ class Supervisor:
         entered = self._entered_t_s if self._entered_t_s is not None else t_s
         if self.state is State.TOUCHDOWN and t_s - entered >= cfg.touchdown_settle_s:
             found.add(Event.TOUCHDOWN_SETTLED)
+        if len(found) == 1:  # (most periods: one event, nothing to sort)
+            return tuple(found)
         return tuple(sorted(found, key=_EVENT_RANK.__getitem__)) if found else ()
 
     def _blind(self, vehicle: VehicleState | None) -> bool:
@@ -634,19 +644,25 @@ class Supervisor:
         if memo is not None and memo[0] == t_s and memo[1] is est:
             return memo[2]
         vel = np.asarray(est.vel_ned_mps, dtype=np.float64)
-        pos = np.asarray(est.pos_ned_m, dtype=np.float64) + vel * max(0.0, t_s - est.t_s)
+        dt = max(0.0, t_s - est.t_s)
+        p, v = floats3(est.pos_ned_m), floats3(vel)  # floats: the same operations as on arrays
+        pos = np.array([p[0] + v[0] * dt, p[1] + v[1] * dt, p[2] + v[2] * dt])
         pad = _PadNow(pos, vel, float(est.heading_rad))
         self._pad_now_memo = (t_s, est, pad)
         return pad
 
     def _would_miss_platform(self, vehicle: VehicleState, pad: _PadNow) -> bool:
         """Descending below ``no_pad_check_height_m`` over the pad, where would it touch down?"""
-        height_m = float(pad.pos_ned_m[2] - vehicle.pos_ned_m[2])  # NED: above is positive
-        descent_mps = float(vehicle.vel_ned_mps[2] - pad.vel_ned_mps[2])
+        # on floats (floats3: float64 3-vectors as they are, anything else converted by NumPy):
+        # the same operations as on the arrays, without their NumPy calls
+        vp, vv, pp, pv = (floats3(a) for a in (vehicle.pos_ned_m, vehicle.vel_ned_mps,
+                                                pad.pos_ned_m, pad.vel_ned_mps))
+        height_m = pp[2] - vp[2]  # NED: above is positive
+        descent_mps = vv[2] - pv[2]
         if height_m >= self._cfg.no_pad_check_height_m or descent_mps <= 0.0:
             return False
         t_touch = min(max(0.0, height_m) / descent_mps, self._cfg.no_pad_check_horizon_s)
-        rel = (vehicle.pos_ned_m - pad.pos_ned_m) + (vehicle.vel_ned_mps - pad.vel_ned_mps) * t_touch
+        rel = np.array([(vp[i] - pp[i]) + (vv[i] - pv[i]) * t_touch for i in range(3)])
         rel_pad = rot_z(pad.heading_rad).T @ rel  # in the platform's heading frame
         half_length = 0.5 * self.profile.pad.platform_length_m
         half_width = 0.5 * self.profile.pad.platform_width_m
@@ -710,6 +726,9 @@ class Supervisor:
         autopilot does for a PVA setpoint): the plan's acceleration alone, flown open loop
         through the vehicle's attitude lag and drag, lands behind a moving pad.
         """
+        fast = self._follow_plan_floats(plan, vehicle, t_s, yaw)
+        if fast is not False:
+            return fast
         sp = _sample_plan(plan, t_s, SetpointKind.PVA, yaw)
         if sp is None or sp.pos_ned_m is None or sp.vel_ned_mps is None:
             return None
@@ -726,6 +745,51 @@ class Supervisor:
         accel = (sp.accel_ned_mps2 + self._pva_kp * (pos - vehicle.pos_ned_m)
                  + self._pva_kd * (vel - vehicle.vel_ned_mps))
         return Setpoint(t_s, SetpointKind.ACCELERATION, accel, yaw)
+
+    def _plan_columns(self, plan: PlanArraysLike | None) -> _PlanColumns | None:
+        """The read-only plan's arrays as floats, made once per plan (None: not read-only;
+        a plan made writeable again is read through NumPy from then on)."""
+        memo = self._columns
+        if memo is not None and memo.plan is plan:
+            return memo if _read_only(plan) else None
+        self._columns = _PlanColumns.of(plan)
+        return self._columns
+
+    def _follow_plan_floats(self, plan: PlannerOutputLike, vehicle: VehicleState, t_s: float,
+                            yaw: float) -> Setpoint | Literal[False] | None:
+        """:meth:`_follow_plan` on Python floats for a read-only plan (every period's case):
+        the same IEEE operations in the same order as the array code after it, without ≈ 20
+        NumPy calls. False: a writeable plan (the array code decides)."""
+        cols = self._plan_columns(plan.plan)
+        if cols is None:
+            return False
+        vp, vv = floats3(vehicle.pos_ned_m), floats3(vehicle.vel_ned_mps)
+        pad = self._pad_now(t_s)
+        shift: tuple[list[float], list[float], float] | None = None
+        if self.state is State.FINAL and pad is not None and self._latch_pad is not None:
+            p0, v0, a0, t0 = self._latch_pad
+            pp, pv = floats3(pad.pos_ned_m), floats3(pad.vel_ned_mps)
+            f0, g0, h0 = floats3(p0), floats3(v0), floats3(a0)
+            dt = t_s - t0
+            # pad − (p0 + v0 dt + ½ a0 dt²) and pad velocity − v0 − a0 dt, as on the arrays
+            shift = ([pp[i] - (f0[i] + g0[i] * dt + 0.5 * h0[i] * dt * dt) for i in range(2)],
+                     [pv[i] - g0[i] - h0[i] * dt for i in range(2)], 0.0)
+        sampled = cols.sample(t_s - plan.plan_t0_s)
+        if sampled is None:
+            return None
+        accel, x = sampled
+        pos, vel = x[:3], x[3:6]
+        if shift is not None:
+            (s0, s1), (w0, w1), zero = shift
+            pos = [pos[0] + s0, pos[1] + s1, pos[2] + zero]
+            vel = [vel[0] + w0, vel[1] + w1, vel[2] + zero]
+        if self._kind is SetpointKind.PVA:
+            return Setpoint(t_s, SetpointKind.PVA, np.array(accel), yaw, np.array(pos),
+                            np.array(vel))
+        kp, kd = self._pva_kp_f, self._pva_kd_f
+        return Setpoint(t_s, SetpointKind.ACCELERATION, np.array(
+            [accel[i] + kp[i] * (pos[i] - vp[i]) + kd[i] * (vel[i] - vv[i]) for i in range(3)]),
+            yaw)
 
     def _drag_accel(self, vehicle: VehicleState) -> FloatArray:
         """The horizontal acceleration the airframe's linear drag takes away at the vehicle's
@@ -820,6 +884,50 @@ class Supervisor:
 def _flat(v: FloatArray) -> FloatArray:
     """Eq. 40: the station moves horizontally with the pad; its vertical velocity is zero."""
     return np.array([float(v[0]), float(v[1]), 0.0])
+
+
+@dataclass(frozen=True)
+class _PlanColumns:
+    """A read-only plan's times, controls (one list per step) and states (one per knot) as
+    Python floats: the plan is sampled every period and new at the replanning rate."""
+
+    plan: PlanArraysLike
+    times: list[float]
+    controls: list[list[float]]
+    states: list[list[float]]
+
+    @staticmethod
+    def of(plan: PlanArraysLike | None) -> _PlanColumns | None:
+        """None unless the arrays are read-only float64, consistently shaped and finite, with
+        strictly increasing times (then bisection finds what ``np.searchsorted`` finds)."""
+        if plan is None or not _read_only(plan):
+            return None
+        times, states, controls = plan.times_s, plan.states, plan.controls
+        if not all(a.dtype == np.float64 for a in (times, states, controls)):
+            return None
+        n = controls.shape[-1] if controls.ndim == 2 else 0
+        if not (n > 0 and controls.shape == (3, n) and states.shape == (6, n + 1)
+                and times.shape == (n + 1,)):
+            return None
+        t = times.tolist()
+        if not (all(map(math.isfinite, t)) and all(a < b for a, b in itertools.pairwise(t))
+                and np.isfinite(states).all()
+                and np.isfinite(controls).all()):
+            return None
+        return _PlanColumns(plan, t, controls.T.tolist(), states.T.tolist())
+
+    def sample(self, tau_s: float) -> tuple[list[float], list[float]] | None:
+        """:func:`_sample_plan`'s control and interpolated state at ``tau_s`` after the plan's
+        start, on floats (the same operations); None past the plan's end."""
+        times = self.times
+        n = len(times) - 1
+        if tau_s >= times[n]:
+            return None
+        k = min(max(bisect.bisect_right(times, tau_s + 1e-6) - 1, 0), n - 1)
+        span = times[k + 1] - times[k]
+        w = 0.0 if span <= 0.0 else min(1.0, max(0.0, (tau_s - times[k]) / span))
+        a, b = self.states[k], self.states[k + 1]
+        return list(self.controls[k]), [(1.0 - w) * a[i] + w * b[i] for i in range(6)]
 
 
 def _read_only(plan: PlanArraysLike | None) -> bool:

@@ -16,11 +16,12 @@ from __future__ import annotations
 
 import math
 from collections import deque
+from typing import cast
 
 import numpy as np
 from pydantic import Field
 
-from companion.geometry import quat_mul
+from companion.geometry import FloatArray, quat_mul
 from companion.messages import VehicleState
 from companion.profile import Model, NonNeg, NonNegVec3, Pos, Vec3
 
@@ -69,40 +70,50 @@ class Sensors:
             self._history.popleft()
         return self._history[0]
 
-    def _sample(self, value: np.ndarray, bias: list[float], std: list[float]) -> list[float]:
-        """value + bias + std · n, n ~ N(0, 1) per axis (three draws)."""
-        n = self._rng.standard_normal(3).tolist()
-        v = np.asarray(value, dtype=np.float64).tolist()
-        return [v[i] + bias[i] + std[i] * n[i] for i in range(3)]
-
     def step(self, truth: VehicleState) -> VehicleState:
         c = self.config
         src = self._delayed(truth) if c.delay_s > 0.0 else truth
-        if c.position_rate_hz is None or self._held_pos is None or (
-            truth.t_s + 1e-9 >= self._next_sample_t
-        ):
-            self._held_pos = self._sample(src.pos_ned_m, self._pos_bias, self._pos_std)
-            self._held_vel = self._sample(src.vel_ned_mps, self._vel_bias, self._vel_std)
+        sample = c.position_rate_hz is None or self._held_pos is None or (
+            truth.t_s + 1e-9 >= self._next_sample_t)
+        gyro = c.gyro_noise_std_radps
+        # the period's normal draws in one call, in the order they are used (position,
+        # velocity, attitude, gyro): the Generator's stream fills an array element by element,
+        # so these are the numbers three-at-a-time calls draw
+        n_draw = (6 if sample else 0) + (3 if self._att_std > 0.0 else 0) + (3 if gyro > 0.0 else 0)
+        draws = self._rng.standard_normal(n_draw) if n_draw else None
+        n = [] if draws is None else draws.tolist()
+        k = 0
+        if sample:  # value + bias + std · n per axis
+            p = np.asarray(src.pos_ned_m, dtype=np.float64).tolist()
+            v = np.asarray(src.vel_ned_mps, dtype=np.float64).tolist()
+            pb, ps, vb, vs = self._pos_bias, self._pos_std, self._vel_bias, self._vel_std
+            self._held_pos = [p[i] + pb[i] + ps[i] * n[i] for i in range(3)]
+            self._held_vel = [v[i] + vb[i] + vs[i] * n[3 + i] for i in range(3)]
+            k = 6
             if c.position_rate_hz is not None:
                 period = 1.0 / c.position_rate_hz
                 while self._next_sample_t <= truth.t_s + 1e-9:
                     self._next_sample_t += period
-        assert self._held_vel is not None
+        assert self._held_pos is not None and self._held_vel is not None
         q = src.q_world_body
         if self._att_std > 0.0:
-            rv = self._att_std * self._rng.standard_normal(3)
+            assert draws is not None
+            rv = self._att_std * draws[k:k + 3]
+            k += 3
             # np.linalg.norm of a flat array is sqrt(x·x): the same dot product, the same sqrt
             angle = math.sqrt(float(rv.dot(rv)))
             if angle > 0.0:
                 s, r = math.sin(angle / 2), rv.tolist()
-                q = quat_mul(q, np.array([math.cos(angle / 2), s * (r[0] / angle),
-                                          s * (r[1] / angle), s * (r[2] / angle)]))
+                # floats in (quat_mul reads its arguments element by element): the same
+                # product, without converting two arrays' elements to floats
+                a = cast(FloatArray, np.asarray(q, dtype=np.float64).ravel().tolist())
+                q = quat_mul(a, cast(FloatArray, (math.cos(angle / 2), s * (r[0] / angle),
+                                                  s * (r[1] / angle), s * (r[2] / angle))))
         omega = np.asarray(src.omega_body_radps, dtype=np.float64).tolist()
         b = self._gyro_bias
         omega = [omega[i] + b[i] for i in range(3)]
-        if c.gyro_noise_std_radps > 0.0:
-            g, n = c.gyro_noise_std_radps, self._rng.standard_normal(3).tolist()
-            omega = [omega[i] + g * n[i] for i in range(3)]
+        if gyro > 0.0:
+            omega = [omega[i] + gyro * n[k + i] for i in range(3)]
         return VehicleState(
             t_s=truth.t_s,
             pos_ned_m=np.array(self._held_pos),

@@ -73,6 +73,9 @@ Command = Setpoint | AttitudeSetpoint | RotorSpeeds | None
 STREAM_WIND, STREAM_SENSORS, STREAM_PLATFORM, STREAM_RENDERER = 0, 1, 2, 3
 
 
+_NO_ROTOR_CMD = RotorSpeeds(0.0, 0.0, 0.0, 0.0)  # (an immutable tuple: one for every step)
+
+
 def component_rng(seed: int, stream: int) -> np.random.Generator:
     return np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(stream,)))
 
@@ -284,6 +287,7 @@ class World:
         self._next_frame_id = 0
         self._next_capture_k = 0
         self._pending: deque[CameraFrame] = deque()
+        self._platform_memo: PlatformState | None = None
         p0 = self.platform.state(0.0)
         offset = self.contact.pad_frame_offset(np.asarray(ini.pos_ned_m), p0.pos_ned_m, p0.yaw_rad)
         over = self.contact.over_footprint(offset)
@@ -325,20 +329,21 @@ class World:
 
     def _attitude_setpoint(self, command: Command) -> AttitudeSetpoint | None:
         v = self.vehicle
-        if isinstance(command, AttitudeSetpoint):
-            return command
-        if command is None or isinstance(command, RotorSpeeds):
-            return None
-        if not isinstance(command, Setpoint):
-            raise TypeError(f"unknown world command {type(command).__name__}")
+        if type(command) is not Setpoint:  # (every period's command is one: no other test)
+            if isinstance(command, AttitudeSetpoint):
+                return command
+            if command is None or isinstance(command, RotorSpeeds):
+                return None
+            if not isinstance(command, Setpoint):
+                raise TypeError(f"unknown world command {type(command).__name__}")
         a = np.asarray(command.accel_ned_mps2, dtype=np.float64)
         if command.kind is SetpointKind.PVA:
             if command.pos_ned_m is None or command.vel_ned_mps is None:
                 raise ValueError("a PVA setpoint needs pos_ned_m and vel_ned_mps")
             a = accel_from_pva(self._params, command.pos_ned_m, command.vel_ned_mps, a,
                                np.array([v.pn, v.pe, v.pd]), np.array([v.vn, v.ve, v.vd]))
-        return attitude_from_accel(self._params, float(a[0]), float(a[1]), float(a[2]),
-                                   command.yaw_rad, exact=self._exact)
+        ax, ay, az = a.tolist() if a.shape == (3,) else (float(a[0]), float(a[1]), float(a[2]))
+        return attitude_from_accel(self._params, ax, ay, az, command.yaw_rad, exact=self._exact)
 
     # -- stepping --
 
@@ -346,11 +351,11 @@ class World:
         """Apply ``command`` from ``t_s`` (must be the world's time) for one outer period."""
         if not abs(t_s - self.t_s) <= 1e-9:
             raise ValueError(f"world is at t = {self.t_s:.6f} s, step was asked at {t_s!r}")
-        wind = self.wind.step(self.dt_s)
-        wn, we, wd = float(wind[0]), float(wind[1]), float(wind[2])
+        wind = self.wind.step(self._n_inner * self._dt)  # (dt_s, without the property)
+        wn, we, wd = np.asarray(wind, dtype=np.float64).ravel()[:3].tolist()
         self.vehicle.armed = command is not None
         sp = self._attitude_setpoint(command)
-        rotor_cmd = command if isinstance(command, RotorSpeeds) else RotorSpeeds(0.0, 0.0, 0.0, 0.0)
+        rotor_cmd = command if isinstance(command, RotorSpeeds) else _NO_ROTOR_CMD
         captures: list[_Capture] = []
         end_k = self._k + self._n_inner
         while self._k < end_k:
@@ -373,11 +378,21 @@ class World:
             t_s=t_end,
             state=self.sensors.step(truth),
             truth=truth,
-            platform=self.platform.state(t_end),
+            platform=self._platform_at(t_end),
             wind_ned_mps=wind,
             frames=tuple(frames),
             touchdown=self.touchdown,
         )
+
+    def _platform_at(self, t_s: float) -> PlatformState:
+        """``platform.state(t_s)``, kept for the last time asked: a frame captured at the start
+        of a step is at the time the step before ended (the platform's state is a function of
+        time alone; nobody writes into its arrays)."""
+        memo = self._platform_memo
+        if memo is not None and memo.t_s == t_s:
+            return memo
+        self._platform_memo = self.platform.state(t_s)
+        return self._platform_memo
 
     def _capture_due(self) -> bool:
         return self.renderer is not None and self._k >= self._next_capture_k
@@ -507,7 +522,7 @@ class World:
         renderer = self.renderer
         for cap in captures:
             t = cap.k * self._dt
-            plat = self.platform.state(t)
+            plat = self._platform_at(t)
             args = (np.array(cap.pos), quat_to_rot(np.array(cap.q)), plat.pos_ned_m, plat.yaw_rad)
             kw: dict[str, Any] = {"vel_ned_mps": np.array(cap.vel),
                                   "omega_body_radps": np.array(cap.omega), "t_s": t,

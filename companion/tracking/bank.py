@@ -27,6 +27,7 @@ import math
 from collections import Counter, deque
 from dataclasses import dataclass, fields
 from enum import StrEnum
+from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
@@ -40,6 +41,7 @@ from companion.tracking.ekf import (
     TargetEKF,
     inv2,
     position_std_m,
+    position_std_of,
     predict_pixel,
 )
 from companion.tracking.kernel import EKFKernel, Gate, load_kernel
@@ -136,6 +138,17 @@ class TargetEstimate:
 
 
 @dataclass(frozen=True)
+class TargetMotion:
+    """The primary track's position and velocity at ``t_s`` and the time since its last
+    measurement: the numbers of the :class:`TargetEstimate` the bank predicts for ``t_s``."""
+
+    t_s: float
+    pos_ned_m: FloatArray
+    vel_ned_mps: FloatArray
+    since_update_s: float
+
+
+@dataclass(frozen=True)
 class BankOutput:
     """What one step of the bank produces for the supervisor."""
 
@@ -191,6 +204,17 @@ class _Track:
         if kernel is None or dt == 0.0:  # the reference returns the filter's own arrays at dt = 0
             return self.ekf.prior(t_s)
         return kernel.prior(self.ekf.x, self.ekf.P, dt)
+
+
+class _Prior(NamedTuple):
+    """A track's prior at one time as an estimate needs it: x⁻ as floats, the position σ of
+    P⁻ (:func:`position_std_m`), that of the symmetrised covariance, and the latter (a named
+    tuple: made for every track every period, cheaper to build than a dataclass)."""
+
+    x: list[float]
+    std_m: float
+    cov_std_m: float  # position_std_m(cov): what TargetEstimate.position_std_m returns
+    cov: FloatArray  # ½ (P⁻ + P⁻ᵀ)
 
 
 @dataclass(frozen=True)
@@ -295,6 +319,26 @@ class EKFBank:
             return None
         return self._estimate(track, t_s)
 
+    def predict_motion(self, t_s: float) -> TargetMotion | None:
+        """:meth:`predict`'s position, velocity and measurement age alone (what the
+        detector's region and the planner's final point read): the same numbers, without the
+        covariance and the rest of an estimate."""
+        now = self._now
+        if now is not None and now[0] == t_s:
+            e = now[1]
+            return None if e is None else TargetMotion(t_s, e.pos_ned_m, e.vel_ned_mps,
+                                                       e.since_update_s)
+        track = self._primary()
+        if track is None or not math.isfinite(t_s):
+            return None
+        kernel, dt = self.kernel, t_s - track.ekf.t_s
+        if kernel is not None and self._kernel_prior(track, t_s, dt):
+            x = kernel.prior_state(track.ekf.x, track.ekf.P, dt)
+        else:
+            x = track.prior(t_s, kernel)[0].tolist()
+        pos, vel, _, _ = self._motion(x)
+        return TargetMotion(t_s, pos, vel, t_s - track.last_update_t_s)
+
     # -- internals -----------------------------------------------------------------------
 
     def _primary(self) -> _Track | None:
@@ -303,24 +347,55 @@ class EKFBank:
                 return tr
         return None
 
-    def _estimate(self, tr: _Track, t_s: float, prior: tuple[FloatArray, FloatArray] | None = None,
-                  std_m: float | None = None) -> TargetEstimate:
-        """Track ``tr`` at ``t_s`` (eq. 20); ``prior`` and its ``position_std_m`` when the caller
-        has them (plain floats: it runs several times a period)."""
-        x_a, P = tr.prior(t_s, self.kernel) if prior is None else prior
-        x = x_a.tolist()  # plain floats: cheaper than numpy scalars
-        n = len(x)
+    @staticmethod
+    def _kernel_prior(tr: _Track, t_s: float, dt: float) -> bool:
+        """Whether :meth:`_Track.prior` would predict in the kernel (not its cache, not the
+        filter's own arrays at dt = 0)."""
+        c = tr.cached_prior
+        return dt != 0.0 and (c is None or c[0] != t_s)
+
+    def _motion(self, x: list[float]) -> tuple[FloatArray, FloatArray, float, float]:
+        """Position, velocity (NED), heading ψ wrapped and speed of a state's floats (eq. 20)."""
         psi = (x[IPSI] + math.pi) % (2.0 * math.pi) - math.pi
-        speed = x[IV] if n > IV else self._known_speed_mps
+        speed = x[IV] if len(x) > IV else self._known_speed_mps
+        return (np.array([x[IX], x[IY], self.pad_down_m]),
+                np.array([speed * math.cos(psi), speed * math.sin(psi), 0.0]), psi, speed)
+
+    def _prior(self, tr: _Track, t_s: float) -> _Prior:
+        """Track ``tr``'s prior at ``t_s`` (eq. 2, P⁻ = F P Fᵀ + Q) in the parts an estimate
+        reads; from the kernel in one call and two copies fewer when it runs (the same doubles
+        as :meth:`_Track.prior`'s arrays, tested)."""
+        dt = t_s - tr.ekf.t_s
+        kernel = self.kernel
+        if kernel is not None and self._kernel_prior(tr, t_s, dt):
+            x, pf, cov = kernel.prior_parts(tr.ekf.x, tr.ekf.P, dt)
+            n = len(x)
+            a, b, b_t, d = pf[0], pf[1], pf[n], pf[n + 1]
+        else:
+            x_a, P = tr.prior(t_s, kernel)
+            x = x_a.tolist()  # plain floats: cheaper than numpy scalars
+            a, b, b_t, d = float(P[0, 0]), float(P[0, 1]), float(P[1, 0]), float(P[1, 1])
+            cov = P + P.T
+            cov *= 0.5  # the same doubles as 0.5 * (P + P.T), one array less
+        # the symmetrised block's entries are the doubles cov holds: ½ (a + a) etc.
+        cov_std = position_std_of(0.5 * (a + a), 0.5 * (b + b_t), 0.5 * (d + d))
+        return _Prior(x, position_std_of(a, b, d), cov_std, cov)
+
+    def _estimate(self, tr: _Track, t_s: float, prior: _Prior | None = None) -> TargetEstimate:
+        """Track ``tr`` at ``t_s`` (eq. 20); ``prior`` (:meth:`_prior` at ``t_s``) when the caller
+        has it (plain floats: it runs several times a period)."""
+        p = self._prior(tr, t_s) if prior is None else prior
+        x = p.x
+        n = len(x)
+        pos, vel, psi, speed = self._motion(x)
         confirmed = tr.n_updates >= self._confirm_updates
-        std = position_std_m(P) if std_m is None else std_m
+        std = p.std_m
         conf = min(1.0, self._confident_std_m / std) if confirmed and std > 0 else 0.0
-        cov = P + P.T
-        cov *= 0.5  # the same doubles as 0.5 * (P + P.T), one array less
+        cov = p.cov
         return TargetEstimate(
             t_s=t_s,
-            pos_ned_m=np.array([x[IX], x[IY], self.pad_down_m]),
-            vel_ned_mps=np.array([speed * math.cos(psi), speed * math.sin(psi), 0.0]),
+            pos_ned_m=pos,
+            vel_ned_mps=vel,
             heading_rad=psi,
             speed_mps=speed,
             turn_rate_radps=x[IW] if n > IW else 0.0,
@@ -647,25 +722,24 @@ class EKFBank:
 
     def _maintain(self, now_s: float, updated: set[int]) -> BankOutput:
         cfg = self.cfg
-        # (track, prior, its position σ, its north and east as floats)
-        alive: list[tuple[_Track, tuple[FloatArray, FloatArray], float, float, float]] = []
+        # (track, its prior now, its north and east)
+        alive: list[tuple[_Track, _Prior, float, float]] = []
         for tr in self._tracks:
-            prior = tr.prior(now_s, self.kernel)
-            std = position_std_m(prior[1])
+            prior = self._prior(tr, now_s)
+            std = prior.std_m
             unmeasured = now_s - tr.last_update_t_s
             confirmed = tr.n_updates >= cfg.confirm_updates
             if std > cfg.drop_position_std_m or unmeasured > cfg.drop_unmeasured_s:
                 continue
             if not confirmed and unmeasured > cfg.init_window_s:
                 continue
-            x = prior[0]
-            alive.append((tr, prior, std, float(x[IX]), float(x[IY])))
+            alive.append((tr, prior, prior.x[IX], prior.x[IY]))
         # two filters on one target: keep the primary, else the one with more updates
         if len(alive) > 1:
             alive.sort(key=lambda a: (a[0].track_id != self._primary_id, -a[0].n_updates))
-            kept: list[tuple[_Track, tuple[FloatArray, FloatArray], float, float, float]] = []
+            kept: list[tuple[_Track, _Prior, float, float]] = []
             for a in alive:
-                if all(math.hypot(a[3] - k[3], a[4] - k[4]) > cfg.init_agreement_m for k in kept):
+                if all(math.hypot(a[2] - k[2], a[3] - k[3]) > cfg.init_agreement_m for k in kept):
                     kept.append(a)
             kept.sort(key=lambda a: a[0].track_id)
         else:
@@ -677,13 +751,19 @@ class EKFBank:
                 max(confirmed_tracks, key=lambda tr: (tr.n_updates, -tr.track_id)).track_id
                 if confirmed_tracks else None
             )
-        estimates = tuple(self._estimate(tr, now_s, prior, std) for tr, prior, std, _, _ in kept)
-        primary = next((e for e in estimates if e.track_id == self._primary_id), None)
+        # (a loop, not generators: one track, most periods)
+        estimates_l: list[TargetEstimate] = []
+        primary: TargetEstimate | None = None
+        primary_std_m = math.inf  # its position σ from its covariance (position_std_m's number)
+        for tr, prior, _, _ in kept:
+            e = self._estimate(tr, now_s, prior)
+            estimates_l.append(e)
+            if primary is None and tr.track_id == self._primary_id:
+                primary, primary_std_m = e, prior.cov_std_m
+        estimates = tuple(estimates_l)
         self._now = (now_s, primary)
-        confident = (
-            primary is not None and primary.confirmed
-            and primary.position_std_m <= cfg.confident_position_std_m
-        )
+        confident = (primary is not None and primary.confirmed
+                     and primary_std_m <= cfg.confident_position_std_m)
         return BankOutput(
             t_s=now_s,
             primary=primary,

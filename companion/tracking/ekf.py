@@ -184,7 +184,11 @@ class TargetEKF:
 
 def position_std_m(P: FloatArray) -> float:
     """Square root of the largest eigenvalue of the horizontal position block P[:2, :2]."""
-    a, b, d = float(P[0, 0]), float(P[0, 1]), float(P[1, 1])
+    return position_std_of(float(P[0, 0]), float(P[0, 1]), float(P[1, 1]))
+
+
+def position_std_of(a: float, b: float, d: float) -> float:
+    """:func:`position_std_m` of the block [[a, b], [b, d]] given as floats."""
     disc = math.sqrt(max(0.0, 0.25 * (a - d) ** 2 + b * b))
     return math.sqrt(max(0.0, 0.5 * (a + d) + disc))
 
@@ -195,4 +199,4 @@ def heading_error(a_rad: float, b_rad: float) -> float:
 
 
 __all__ = ["IPSI", "FrameGeometry", "PixelPrediction", "TargetEKF", "heading_error", "inv2",
-           "position_std_m", "predict_pixel"]
+           "position_std_m", "position_std_of", "predict_pixel"]

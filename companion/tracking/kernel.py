@@ -128,11 +128,31 @@ class EKFKernel:
 
     def prior(self, x: FloatArray, P: FloatArray, dt_s: float) -> tuple[FloatArray, FloatArray]:
         """x⁻, P⁻ after ``dt_s`` (eq. 2, P⁻ = F P Fᵀ + Q; no Q backwards)."""
+        self._run_prior(x, P, dt_s)
+        return self._result(self._out)
+
+    def _run_prior(self, x: FloatArray, P: FloatArray, dt_s: float) -> None:
         self._load(x, P)
         p_in, p_out = self._ptr_in, self._ptr_out
         self._lib.tracker_prior(self.n, self._ptr_model, p_in, p_in + _OFF_P, dt_s, p_out,
                                 p_out + _OFF_P)
-        return self._result(self._out)
+
+    def prior_state(self, x: FloatArray, P: FloatArray, dt_s: float) -> list[float]:
+        """:meth:`prior`'s x⁻ alone, as Python floats."""
+        self._run_prior(x, P, dt_s)
+        return self._out[:self.n].tolist()
+
+    def prior_parts(self, x: FloatArray, P: FloatArray, dt_s: float
+                    ) -> tuple[list[float], list[float], FloatArray]:
+        """:meth:`prior` as an estimate needs it: x⁻ and P⁻'s first n + 2 numbers (row-major:
+        P[0, 0], P[0, 1], …, P[1, 0], P[1, 1]) as Python floats, and the symmetrised
+        ½ (P⁻ + P⁻ᵀ), a fresh array (the same doubles, two copies fewer)."""
+        self._run_prior(x, P, dt_s)
+        n = self.n
+        P_p = self._out[_NX:_NX + n * n].reshape(n, n)
+        cov = P_p + P_p.T
+        cov *= 0.5
+        return self._out[:n].tolist(), self._out[_NX:_NX + n + 2].tolist(), cov
 
     def gate(self, x: FloatArray, P: FloatArray, dt_s: float) -> tuple[int, Gate]:
         """Prior, measurement and Z of the candidates at the frame of :meth:`set_frame`:
