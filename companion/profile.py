@@ -560,7 +560,7 @@ class Detector(Model):
     far_verifier_path: str | None = Field(
         default=None,
         description="verifier JSON of the far-range cascade's candidates; None: with the shipped "
-        "far-range cascade its verifier_rendered.json (companion/vision/far_verify.py), else "
+        "far-range cascade its verifier_rendered_s5.json (companion/vision/far_verify.py), else "
         "verifier.json beside the far-range cascade, if any",
     )
     verify_margin: float = Field(
@@ -568,9 +568,10 @@ class Detector(Model):
         description="added to the verifier's threshold: > 0 stricter, < 0 more lenient",
     )
     far_verify_margin: float = Field(
-        default=-0.5, ge=-100.0, le=100.0,
-        description="verify_margin for the far-range cascade's candidates (-0.5 for the shipped "
-        "verifier_rendered.json; 0.5 suited session 3's verifier.json)",
+        default=0.25, ge=-100.0, le=100.0,
+        description="verify_margin for the far-range cascade's candidates (0.25 for the shipped "
+        "verifier_rendered_s5.json; -0.5 suited session 4's verifier_rendered.json, 0.5 "
+        "session 3's verifier.json)",
     )
     shrink_interpolation: Literal["linear", "area"] = Field(
         default="linear",

@@ -23,7 +23,7 @@ from companion.vision.verify import VERIFIER_FILE, read_verifier
 
 PROFILE = load_named_profile("paper")
 CAMERA = PinholeCamera.from_config(PROFILE.camera)
-SMALL = FarVerifierConfig(frames=10)
+SMALL = FarVerifierConfig(frames=10, pad_free_frames=0)
 
 
 def _detector(**update: object) -> CascadeDetector:
@@ -72,11 +72,12 @@ def test_training_refuses_the_test_and_validation_seeds() -> None:
 @pytest.fixture(scope="module")
 def fresh() -> FarWindows:
     """The far search's windows in frames no verifier was trained on (seed 4242, 8–15 m)."""
-    return far_search_windows(PROFILE, 4242, FarVerifierConfig(frames=150, heights_m=(8.0, 15.0)))
+    return far_search_windows(PROFILE, 4242, FarVerifierConfig(
+        frames=150, heights_m=(8.0, 15.0), frames_per_scene=50, pad_free_frames=0))
 
 
 def test_the_window_collection_is_seeded() -> None:
-    cfg = FarVerifierConfig(frames=30, heights_m=(8.0, 15.0))
+    cfg = FarVerifierConfig(frames=30, heights_m=(8.0, 15.0), pad_free_frames=0)
     a, b = far_search_windows(PROFILE, 5, cfg), far_search_windows(PROFILE, 5, cfg)
     assert len(a.positives) >= 20 and a.positives.shape[1:] == (FAR_SPEC.patch_px,) * 2
     np.testing.assert_array_equal(a.positives, b.positives)
@@ -104,10 +105,10 @@ def test_the_shipped_far_verifier_separates_fresh_far_range_windows(fresh: FarWi
     margin = PROFILE.detector.far_verify_margin
     kept = np.mean(ver.scores(fresh.positives) >= ver.threshold + margin)
     passed = np.mean(ver.scores(fresh.negatives) >= ver.threshold + margin)
-    assert kept >= 0.95 and passed <= 0.10  # measured: 99.4 % and 3.8 %
+    assert kept >= 0.95 and passed <= 0.10  # measured: 99.3 % and 2.5 % (session 5's, +0.25)
     # session 3's far verifier at its margin (0.5) on the same windows keeps far fewer pads
     s3 = read_verifier(SHIPPED_FAR_CASCADE.parent / VERIFIER_FILE)
     kept_s3 = np.mean(s3.scores(fresh.positives) >= s3.threshold + 0.5)
-    assert kept >= kept_s3 + 0.2  # measured: 60.8 %
+    assert kept >= kept_s3 + 0.2  # measured: 57.7 %
     np.testing.assert_allclose(ver.scores(fresh.positives),
                                ver.scores(fresh.positives, compiled=False), atol=1e-9)

@@ -1,6 +1,7 @@
 """Choose detector settings on VALIDATION frames (never the seed-2026 test frames).
 
     python3 tools/detector_validation.py frames --seed 98 --count 600 --heights 8 15 --out v98.npz
+    python3 tools/detector_validation.py frames --seed 96 --count 1500 --per-scene 10 --out v96.npz
     python3 tools/detector_validation.py record v98.npz run.pkl '{"far_gate": "split"}'
     python3 tools/detector_validation.py margins run.pkl --far 0,0.5,1
 
@@ -31,7 +32,8 @@ from companion.vision.verify import candidate_patches, read_verifier
 
 def frames(args: argparse.Namespace) -> None:
     p = load_named_profile(args.profile)
-    fr = render_frames(p, args.count, args.seed, heights_m=(args.heights[0], args.heights[1]))
+    fr = render_frames(p, args.count, args.seed, heights_m=(args.heights[0], args.heights[1]),
+                       per_scene=args.per_scene)
     np.savez_compressed(args.out, img=np.stack([f.image for f in fr]), meta=np.array(
         [[f.height_m, f.u_px, f.v_px, f.size_px, f.tilt_deg] for f in fr]))
 
@@ -81,13 +83,24 @@ def margins(args: argparse.Namespace) -> None:
     print(run["settings"], f"median CPU {1e3 * np.median([r['cpu_s'] for r in rows]):.1f} ms/frame")
     for mm in (float(x) for x in args.main.split(",")):
         for mf in (float(x) for x in args.far.split(",")):
-            found = fps = 0
-            for r in rows:
+            hit = np.zeros(len(rows), bool)
+            fp = np.zeros(len(rows), int)
+            for i, r in enumerate(rows):
                 keep = r["margin"] >= np.where(r["far"], mf, mm)
-                found += bool(np.any(keep & r["ok"]))
-                fps += int(np.sum(keep & ~r["ok"]))
-            print(f"  main margin {mm:+.2f}, far margin {mf:+.2f}: recall "
-                  f"{100 * found / len(rows):.1f} %, {fps / len(rows):.3f} false positives/frame")
+                hit[i] = bool(np.any(keep & r["ok"]))
+                fp[i] = int(np.sum(keep & ~r["ok"]))
+            line = (f"  main margin {mm:+.2f}, far margin {mf:+.2f}: recall "
+                    f"{100 * hit.mean():.1f} %, {fp.mean():.3f} false positives/frame")
+            if args.scene_frames:  # how much the scenes' draw moves the false positives
+                k = args.scene_frames
+                per_scene = np.add.reduceat(fp, np.arange(0, len(fp), k))
+                sizes = np.diff(np.r_[np.arange(0, len(fp), k), len(fp)])
+                rng = np.random.default_rng(0)
+                pick = rng.integers(0, len(per_scene), (2000, len(per_scene)))
+                boot = per_scene[pick].sum(axis=1) / sizes[pick].sum(axis=1)
+                line += (f" (worst scene {per_scene.max()} of {fp.sum()}; scene bootstrap "
+                         f"p95 {np.percentile(boot, 95):.3f}, p99 {np.percentile(boot, 99):.3f})")
+            print(line)
 
 
 def main() -> None:
@@ -99,6 +112,7 @@ def main() -> None:
     f.add_argument("--seed", type=int, required=True)
     f.add_argument("--count", type=int, default=600)
     f.add_argument("--heights", type=float, nargs=2, default=(0.5, 15.0))
+    f.add_argument("--per-scene", type=int, default=50, help="frames per rendered scene")
     f.add_argument("--out", required=True)
     r = sub.add_parser("record")
     r.add_argument("frames")
@@ -110,9 +124,12 @@ def main() -> None:
     m.add_argument("run")
     m.add_argument("--main", default="0")
     m.add_argument("--far", default="0,0.5,1,2")
+    m.add_argument("--scene-frames", type=int, default=0,
+                   help="frames per scene of the run's frames: add the worst scene's false "
+                   "positives and a bootstrap over scenes")
     args = ap.parse_args()
-    if args.what == "frames" and args.seed == 2026:
-        raise SystemExit("seed 2026 is the held-out test set: choose settings on other seeds")
+    if args.what == "frames" and args.seed in (2026, 2027):
+        raise SystemExit(f"seed {args.seed} is a held-out test set: choose settings on other seeds")
     {"frames": frames, "record": record, "margins": margins}[args.what](args)
 
 

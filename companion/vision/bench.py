@@ -51,15 +51,24 @@ class Frame:
 
 
 def render_frames(profile: Profile, count: int, seed: int, heights_m: tuple[float, float] = (0.5, 15.0),
-                  max_tilt_deg: float = 30.0, clutter: bool = True) -> list[Frame]:
-    """Frames of the simulator's renderer with the pad somewhere in view (fully inside)."""
+                  max_tilt_deg: float = 30.0, clutter: bool = True, per_scene: int = 50,
+                  pad_in_view: bool = True) -> list[Frame]:
+    """Frames of the simulator's renderer with the pad somewhere in view (fully inside).
+
+    A scene (ground texture and grey, platform grey, distractors, lighting, noise, JPEG) is
+    drawn every ``per_scene`` frames (50: the test and validation sets of sessions 1-4).
+    ``pad_in_view=False``: the same draws, but the platform is moved 1 km north, out of view
+    (pad-free ground; the frame's pad truth, ``u_px``/``v_px``/``size_px``, is where the pad
+    would have been)."""
     from companion.sim.render import Renderer, RenderOptions
 
+    if per_scene < 1:
+        raise ValueError(f"per_scene must be at least 1 frame, got {per_scene}")
     rng = np.random.default_rng(seed)
     cam = PinholeCamera.from_config(profile.camera)
     pad = profile.pad
     frames: list[Frame] = []
-    per_scene = 50
+    away = np.zeros(3) if pad_in_view else np.array([1000.0, 0.0, 0.0])
     textures = ("grass", "gravel", "brick", "asphalt", "flat")
     while len(frames) < count:
         opts = RenderOptions(
@@ -96,7 +105,7 @@ def render_frames(profile: Profile, count: int, seed: int, heights_m: tuple[floa
             if p is None:
                 continue
             yaw = rng.uniform(-math.pi, math.pi)
-            img = ren.render(veh, R_wb, p, yaw)
+            img = ren.render(veh, R_wb, p + away, yaw)
             # truth from the pad's circle as projected
             t = np.linspace(0, 2 * math.pi, 64, endpoint=False)
             ring = p + (pad.size_m / 2) * np.c_[np.cos(t), np.sin(t), np.zeros_like(t)]

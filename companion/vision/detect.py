@@ -46,7 +46,7 @@ Gray = NDArray[np.uint8]
 SHIPPED_CASCADE = Path(__file__).resolve().parent.parent / "data" / "cascade" / "cascade.xml"
 SHIPPED_FAR_CASCADE = SHIPPED_CASCADE.parent / "far" / "cascade.xml"
 # the shipped far-range cascade's verifier, trained on its own candidates (far_verify.py)
-SHIPPED_FAR_VERIFIER = SHIPPED_FAR_CASCADE.parent / "verifier_rendered.json"
+SHIPPED_FAR_VERIFIER = SHIPPED_FAR_CASCADE.parent / "verifier_rendered_s5.json"
 
 
 def check_frame(frame: object, width_px: int, height_px: int) -> Gray:
