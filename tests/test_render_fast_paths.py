@@ -191,3 +191,85 @@ def test_opencv_properties_the_shortcuts_rely_on() -> None:
         whole = cv2.filter2D(img, -1, kernel, borderType=cv2.BORDER_REPLICATE)
         suffix = cv2.filter2D(img[:, x0:].copy(), -1, kernel, borderType=cv2.BORDER_REPLICATE)
         assert np.array_equal(suffix[:, reach:], whole[:, x0 + reach :])
+
+
+# -- session 5 (H4): the per-frame glue in floats and ndarray.dot, every pixel the same --------
+
+
+def test_ndarray_dot_gives_the_bits_of_matmul_for_the_renderers_shapes() -> None:
+    """The renderer's small products use ndarray.dot (≈ 0.5 µs against ≈ 1.2 µs for @): the
+    same BLAS routines, so the same bits (with FMA: no Python float expression would do)."""
+    rng = np.random.default_rng(11)
+    for _ in range(3000):
+        A = rng.normal(size=(3, 3)) * rng.uniform(0.01, 500.0)
+        B = rng.normal(size=(3, 3)) * rng.uniform(0.01, 500.0)
+        x = rng.normal(size=3) * rng.uniform(0.01, 50.0)
+        P = rng.normal(size=(4, 3)) * 3.0
+        Q = rng.normal(size=(4, 2))
+        pairs = [(A, B), (A, B.T), (A, x), (A.T, x), (x, A), (P, A.T), (Q, B[:2, :2].T), (x, B[:, 2])]
+        for a, b in pairs:
+            assert np.array_equal(a.dot(b), a @ b), (a.shape, b.shape)
+
+
+@pytest.mark.parametrize("profile_name", ["paper", "px4_x500"])
+def test_float_pixels_and_the_scaled_homography_are_the_matrix_products(profile_name: str) -> None:
+    """(x/z·f_x + c_x, y/z·f_y + c_y) in floats equals (x/z, y/z)·K[:2, :2]ᵀ + K[:2, 2] for the
+    renderer's K at every divisor (no skew), and (S K)[r1 r2 t] equals S (K [r1 r2 t])."""
+    r, _, _ = _pair(profile_name, RenderOptions())
+    rng = np.random.default_rng(12)
+    for scale, K in ((1, r._K), (2, r._SK[2]), (4, r._SK[4])):
+        assert r._K_diag[scale] is not None
+        pts = rng.normal(size=(400, 3)) * [3.0, 3.0, 1.0] + [0.0, 0.0, 0.5]
+        pts[:, 2] = np.abs(pts[:, 2]) + 0.01
+        ref = (pts[:, :2] / pts[:, 2:3]) @ K[:2, :2].T + K[:2, 2]
+        assert np.array_equal(np.array(r._pixels(pts.tolist(), scale)), ref)
+    for _ in range(300):
+        R_cw = euler_to_rot(*rng.normal(0, 0.5, 3))
+        c = rng.normal(0, 5.0, 3)
+        for d in (2, 4):
+            z = float(rng.normal())
+            assert np.array_equal(r._plane_homography(r._SK[d], c, R_cw, z),
+                                  r._S[d] @ r._plane_homography(r._K, c, R_cw, z))
+
+
+def _mixed_poses(profile_name: str, n: int, seed: int) -> Iterator[Pose]:
+    """High and low, tilted (some towards the horizon), moving: what a flight shows."""
+    prof = PROFILES[profile_name]
+    top = prof.pad.platform_height_m
+    rng = np.random.default_rng(seed)
+    for i in range(n):
+        h = float(np.exp(rng.uniform(math.log(0.2), math.log(15.0))))
+        pos = np.array([rng.normal(0, 0.2 * h), rng.normal(0, 0.2 * h), -(h + top)])
+        pitch = rng.normal(0, 0.1) + (1.3 if i % 9 == 0 else 0.0)  # some with the sky in view
+        R = euler_to_rot(rng.normal(0, 0.1), pitch, rng.uniform(-3.2, 3.2))
+        kw: dict[str, Any] = {
+            "vel_ned_mps": rng.normal(0, 2.0, 3), "omega_body_radps": rng.normal(0, 0.3, 3),
+            "t_s": 0.02 * i, "platform_vel_ned_mps": rng.normal(0, 1.0, 3),
+            "noise_pick": int(rng.integers(1 << 30))}
+        yield pos, R, np.array([0.0, 0.0, -top]), float(rng.uniform(-3.2, 3.2)), kw, rng
+
+
+@pytest.mark.parametrize("profile_name", ["paper", "px4_x500"])
+def test_float_shortcuts_change_no_pixel(profile_name: str) -> None:
+    """The renderer with session 5's shortcuts switched off (projections through the matrix
+    product, the sky test without its float pre-check, the texel box always computed) draws
+    the same frames, full and regions, and each shortcut is taken."""
+    fast, plain, cam = _pair(profile_name, RenderOptions(light_period_s=2.0))
+    plain._K_diag = dict.fromkeys(plain._K_diag)  # type: ignore[assignment]
+    plain._sky_precheck_margin = math.inf
+    plain._skip_whole_relight = False
+    skipped: list[bool] = []
+    lit = fast._lit_platform
+
+    def spy(lv: Any, lut: Any, Minv: Any, size: Any) -> Any:
+        skipped.append(size is None)
+        return lit(lv, lut, Minv, size)
+
+    fast._lit_platform = spy  # type: ignore[method-assign]
+    for i, (pos, R, plat, yaw, kw, rng) in enumerate(_mixed_poses(profile_name, 40, seed=13)):
+        size = int(rng.integers(60, 400))
+        for region in (None, _region_at_pad(cam, pos, R, plat, size) if i % 9 else (0, 0, 200, 90)):
+            a = fast.render(pos, R, plat, yaw, region=region, **kw)
+            b = plain.render(pos, R, plat, yaw, region=region, **kw)
+            assert np.array_equal(a, b), f"pose {i}, region {region}"
+    assert sum(skipped) >= 20, f"the texel box was skipped {sum(skipped)} times of {len(skipped)}"

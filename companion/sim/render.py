@@ -29,7 +29,7 @@ import math
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any, Literal, NamedTuple
 
 import cv2
 import numpy as np
@@ -121,10 +121,11 @@ class MotionBlur:
         return MotionBlur(self.du_px * factor, self.dv_px * factor)
 
 
-@dataclass(frozen=True)
-class _Window:
+class _Window(NamedTuple):
     """The part of the canvas one render draws: [x0, x1) × [y0, y1) (full-resolution pixels,
-    x0 and y0 multiples of the ground's divisor); ``inner`` the region asked for."""
+    x0 and y0 multiples of the ground's divisor); ``inner`` the region asked for. (An
+    immutable named tuple rather than a frozen dataclass: one is made per frame, and a frozen
+    dataclass' field-by-field construction cost a few µs.)"""
 
     x0: int
     y0: int
@@ -146,16 +147,18 @@ class _Window:
 
 def _vec3(name: str, v: object) -> FloatArray:
     a = np.asarray(v, dtype=np.float64)
-    if a.shape != (3,) or not all(map(math.isfinite, a.tolist())):
-        raise ValueError(f"{name} must be 3 finite numbers, got {v!r}")
-    return a
+    if a.shape == (3,):
+        x, y, z = a.tolist()
+        if math.isfinite(x) and math.isfinite(y) and math.isfinite(z):
+            return a
+    raise ValueError(f"{name} must be 3 finite numbers, got {v!r}")
 
 
 def _clip_polygon(poly: FloatArray, normal: FloatArray, offset: float) -> FloatArray:
     """Sutherland–Hodgman: the part of a convex polygon (N×D) where normal·p + offset ≥ 0."""
     out: list[FloatArray] = []
     n = len(poly)
-    d = poly @ normal + offset
+    d = poly.dot(normal) + offset
     for i in range(n):
         j = (i + 1) % n
         if d[i] >= 0.0:
@@ -178,8 +181,14 @@ def _lit(gray: int, lut: Gray | None) -> int:
     return gray if lut is None else int(lut[gray])
 
 
+_EYE3 = np.eye(3)
+
+
 def _translation(dx: float, dy: float) -> FloatArray:
-    return np.array([[1.0, 0.0, dx], [0.0, 1.0, dy], [0.0, 0.0, 1.0]])
+    t = _EYE3.copy()  # quicker than np.array of nested lists
+    t[0, 2] = dx
+    t[1, 2] = dy
+    return t
 
 
 def _warp_around(src: Gray, Minv: FloatArray, size: tuple[int, int],
@@ -197,11 +206,11 @@ def _warp_around(src: Gray, Minv: FloatArray, size: tuple[int, int],
     out = np.empty((h, w), dtype=np.uint8)
     for r0, r1 in ((0, y0), (y1, h)):  # whole rows above and below: contiguous, in place
         if r1 > r0:
-            cv2.warpPerspective(src, Minv @ _translation(0.0, r0), (w, r1 - r0), dst=out[r0:r1],
+            cv2.warpPerspective(src, Minv.dot(_translation(0.0, r0)), (w, r1 - r0), dst=out[r0:r1],
                                 flags=flags, borderMode=cv2.BORDER_WRAP)
     for c0, c1 in ((0, x0), (x1, w)):
         if c1 > c0:
-            out[y0:y1, c0:c1] = cv2.warpPerspective(src, Minv @ _translation(c0, y0),
+            out[y0:y1, c0:c1] = cv2.warpPerspective(src, Minv.dot(_translation(c0, y0)),
                                                     (c1 - c0, y1 - y0), flags=flags,
                                                     borderMode=cv2.BORDER_WRAP)
     out[y0:y1, x0:x1] = fill
@@ -226,6 +235,7 @@ class Renderer:
         artwork: Gray | None = None,
     ) -> None:
         self.camera = camera
+        self._R_cam_body = camera.R_body_cam.T  # a view, as R_body_cam.T was taken per frame
         self.pad = pad
         self.options = o = options
         self._rng = rng
@@ -267,8 +277,15 @@ class Renderer:
         self._corner_offsets_m = np.column_stack([_ALONG * (pad.platform_length_m / 2),
                                                   _ACROSS * (pad.platform_width_m / 2)])
         self._K_inv = np.linalg.inv(self._K)
+        self._fx_canvas = float(self._K[0, 0])
+        self._K_inv_rows = tuple(tuple(r) for r in self._K_inv.tolist())
         self._corners = np.array([[-0.5, -0.5], [Wc - 0.5, -0.5], [Wc - 0.5, Hc - 0.5],
                                   [-0.5, Hc - 0.5]])
+        self._corner_uv = ((-0.5, Wc - 0.5), (-0.5, Hc - 0.5))  # (left, right), (top, bottom)
+        # session 5's float shortcuts (the tests switch them off and compare): the sky test's
+        # margin over the floats' rounding, and skipping the texel box when S holds the top
+        self._sky_precheck_margin = 1e-9
+        self._skip_whole_relight = True
         self._small_corners = {}
         self._small_centre = {}
         # per-frame constants, built once: full-resolution pixels → 1/d, the intrinsics at
@@ -276,6 +293,13 @@ class Renderer:
         self._S = {d: np.diag([1.0 / d, 1.0 / d, 1.0]) for d in (1, 2, 4)}
         self._SK = {d: self._S[d] @ self._K for d in (1, 2, 4)}
         self._ground_A = [self._ground.A(lv) for lv in range(len(self._ground.bare))]
+        # the platform's intrinsics by its resolution divisor: K[:2, :2].T and K[:2, 2] (the
+        # same views as taken per frame), and the canvas' f_x over theirs
+        Ks = {1: self._K, **{d: self._SK[d] for d in (2, 4)}}
+        self._K_xy = {s: (K[:2, :2].T, K[:2, 2]) for s, K in Ks.items()}
+        self._K_diag = {s: ((float(K[0, 0]), float(K[1, 1]), float(K[0, 2]), float(K[1, 2]))
+                            if K[0, 1] == 0.0 and K[1, 0] == 0.0 else None) for s, K in Ks.items()}
+        self._fx_ratio = {s: float(self._K[0, 0] / K[0, 0]) for s, K in Ks.items()}
         for d in (1, 2, 4):
             ws, hs = -(-Wc // d) - 1.0, -(-Hc // d) - 1.0
             self._small_corners[d] = np.array([[0.0, 0.0, 1.0], [ws, 0.0, 1.0], [ws, hs, 1.0],
@@ -284,9 +308,11 @@ class Renderer:
         self._levels = np.arange(256, dtype=np.float64)
         self._lit_cache: dict[int, tuple[Gray, Gray]] = {}
         self._last_lut: Gray | None = None
+        self._last_lut_bytes = b""
 
         # sensor: lighting phases, gradient, noise frames (positive and negative parts)
         self._light_phase = rng.uniform(0.0, 2.0 * math.pi, 2)
+        self._light_phase_f = tuple(self._light_phase.tolist())  # the same doubles, as floats
         self._gradient: Gray | None = None
         if o.gradient_strength > 0.0:
             ang = rng.uniform(0.0, 2.0 * math.pi)
@@ -381,7 +407,7 @@ class Renderer:
         crop = region  # the part returned (the window drawn may be all of the frame)
         pos = _vec3("vehicle_pos_ned", vehicle_pos_ned)
         R_wb = np.asarray(R_world_body, dtype=np.float64)
-        if R_wb.shape != (3, 3) or not math.isfinite(float(R_wb.sum())):  # NaN, ±inf propagate
+        if R_wb.shape != (3, 3) or not math.isfinite(sum(R_wb.ravel().tolist())):  # NaN, ±inf propagate
             raise ValueError("R_world_body must be a finite 3x3 rotation matrix")
         plat = _vec3("platform_pos_ned", platform_pos_ned)
         if not math.isfinite(platform_yaw_rad) or not math.isfinite(t_s):
@@ -394,6 +420,9 @@ class Renderer:
         yaw = float(platform_yaw_rad)
         d: int = o.ground_downscale
         Wc, Hc = self._canvas_wh
+        # the top's corners in the camera frame, once a frame (None: the camera is not above it)
+        top_cam = (None if c[2] >= float(plat[2]) - NEAR_M
+                   else (self._top_corners(plat, yaw) - c).dot(R_cw.T))
         # Close to the pad its finest texels span ≥ d pixels: the platform then loses nothing
         # drawn at 1/d resolution with the ground, and when its top fills the view, the ground
         # is not drawn at all.
@@ -405,34 +434,36 @@ class Renderer:
         k_ground = k_plat = None
         if o.motion_blur and (vel_ned_mps is not None or omega_body_radps is not None):
             vel = np.zeros(3) if vel_ned_mps is None else _vec3("vel_ned_mps", vel_ned_mps)
-            omega = (None if omega_body_radps is None
-                     else _vec3("omega_body_radps", omega_body_radps))
-            b = self.motion_blur(c, R_cw, vel, omega, 0.0)
-            if b.length_px > o.blur_threshold_px:
-                k_ground = blur_kernel(b.scaled(1.0 / d), o.max_blur_px / d)
+            w_cam = (None if omega_body_radps is None  # the rate in the camera frame, once
+                     else self._R_cam_body.dot(_vec3("omega_body_radps", omega_body_radps)))
+            du, dv = self._image_motion(c, R_cw, vel, w_cam, 0.0)
+            if math.hypot(du, dv) > o.blur_threshold_px:
+                k_ground = _kernel_for(du, dv, 1.0 / d, o.max_blur_px / d)
             if platform_vel_ned_mps is not None:  # the platform blurs by the relative motion
                 vel = vel - _vec3("platform_vel_ned_mps", platform_vel_ned_mps)
-            b = self.motion_blur(c, R_cw, vel, omega, float(plat[2]))
-            if b.length_px > o.blur_threshold_px:
-                k_plat = blur_kernel(b.scaled(1.0 / plat_scale), o.max_blur_px / plat_scale)
+            du, dv = self._image_motion(c, R_cw, vel, w_cam, float(plat[2]))
+            if math.hypot(du, dv) > o.blur_threshold_px:
+                k_plat = _kernel_for(du, dv, 1.0 / plat_scale, o.max_blur_px / plat_scale)
 
-        if any(k is not None and k.size >= _DFT_KERNEL_SIZE for k in (k_ground, k_plat)):
+        if ((k_ground is not None and k_ground.size >= _DFT_KERNEL_SIZE)
+                or (k_plat is not None and k_plat.size >= _DFT_KERNEL_SIZE)):
             region = None  # OpenCV filters by DFT: every pixel reads all of them (then cropped)
         win = self._window(region, d, self._margin(d, k_ground, k_plat, plat_scale))
         small: NDArray[Any]
         w_s, h_s = win.size(d)
         top_gray = _lit(o.platform_gray, lut)
         hole = None
-        if platform_small and self._top_covers_view(c, R_cw, plat, yaw, footprint):
+        if platform_small and self._top_covers_view(c, R_cw, plat, footprint, top_cam):
             small = np.full((h_s, w_s), top_gray, dtype=np.uint8)
         else:
             hkg = 0 if k_ground is None else k_ground.shape[0] // 2
-            hole = self._ground_hole(c, R_cw, plat, yaw, footprint * plat_scale, win, hkg)
+            hole = self._ground_hole(c, R_cw, plat, yaw, footprint * plat_scale, win, hkg,
+                                     top_cam)
             small = self._render_ground(c, R_cw, lut, k_ground, win, hole)
         if platform_small:
             self._render_platform(small, self._SK[d], (-(-Wc // d), -(-Hc // d)),
                                   (win.x0 // d, win.y0 // d), c, R_cw, plat, yaw, footprint,
-                                  lut, k_plat, win.inner, d)
+                                  lut, k_plat, win.inner, d, top_cam)
         img: NDArray[Any] = small
         if not platform_small and hole == (0, 0, w_s, h_s):
             # the top covers the window: every pixel is drawn by the platform
@@ -445,20 +476,26 @@ class Renderer:
         self._fill_sky(frame, R_cw, lut, win)
         if not platform_small:
             self._render_platform(frame, self._K, (Wc, Hc), (win.x0, win.y0), c, R_cw, plat,
-                                  yaw, footprint, lut, k_plat, win.inner, 1)
+                                  yaw, footprint, lut, k_plat, win.inner, 1, top_cam)
         if self._distort_maps is not None:
             frame = np.asarray(cv2.remap(frame, *self._distort_maps, cv2.INTER_LINEAR,
                                          borderMode=cv2.BORDER_CONSTANT,
                                          borderValue=_lit(o.sky_gray, lut)), dtype=np.uint8)
-        frame = self._sensor(frame, noise_pick, win)
-        if crop is None:
-            return frame
+        if crop is None or o.jpeg_quality is not None:  # JPEG: a whole-frame effect
+            # in place: frame is this call's own array (pyrUp's, remap's, the ground's or a fill)
+            frame = self._sensor(frame, noise_pick, win.x0, win.y0, dst=frame)
+            if crop is None:
+                return frame
         region = crop
         H, W = cam.height_px, cam.width_px  # the frame's (the canvas' unless distorted)
         x0, y0 = min(max(0, int(region[0])), W), min(max(0, int(region[1])), H)
         x1, y1 = min(max(x0, int(region[2])), W), min(max(y0, int(region[3])), H)
         out = np.zeros((H, W), dtype=np.uint8)
-        out[y0:y1, x0:x1] = frame[y0 - win.y0 : y1 - win.y0, x0 - win.x0 : x1 - win.x0]
+        part = frame[y0 - win.y0 : y1 - win.y0, x0 - win.x0 : x1 - win.x0]
+        if o.jpeg_quality is not None:
+            out[y0:y1, x0:x1] = part
+        elif part.size:  # the sensor's pixel-wise effects on the region only, into the frame
+            self._sensor(part, noise_pick, x0, y0, dst=out[y0:y1, x0:x1])
         return out
 
     @staticmethod
@@ -480,7 +517,7 @@ class Renderer:
         Wc, Hc = self._canvas_wh
         if region is None or self._distort_maps is not None or self.options.jpeg_quality:
             return _Window(0, 0, Wc, Hc, Wc, Hc, (0, 0, Wc, Hc))
-        x0, y0, x1, y1 = (int(v) for v in region)
+        x0, y0, x1, y1 = int(region[0]), int(region[1]), int(region[2]), int(region[3])
         x0, y0 = min(max(0, x0), Wc), min(max(0, y0), Hc)
         x1, y1 = min(max(x0, x1), Wc), min(max(y0, y1), Hc)
         ey0, ey1 = max(0, (y0 - m) // d * d), min(Hc, -(-(y1 + m) // d) * d)
@@ -500,36 +537,48 @@ class Renderer:
         This is the pinhole projection of eq. (4) (in OpenCV's camera frame, READING.md) of the
         points (north, east, z_m): p_cam = R_cam_world (p − c) = north·r1 + east·r2 + t."""
         Rt = R_cw.copy()
-        Rt[:, 2] = R_cw @ (np.array([0.0, 0.0, z_m]) - c)  # [r1 r2 t]
-        return np.asarray(K @ Rt)
+        Rt[:, 2] = R_cw.dot(np.array([0.0, 0.0, z_m]) - c)  # [r1 r2 t]
+        return np.asarray(K.dot(Rt))
 
     def _pad_footprint(self, c: FloatArray, R_cw: FloatArray, plat: FloatArray) -> float:
         """Size on the top of one full-resolution pixel at the pad: dist / (f·sqrt(cos i))."""
-        pc = R_cw @ (plat - c)
+        pc = R_cw.dot(plat - c)
         x, y, z = pc.tolist()
         dist = max(NEAR_M, math.sqrt(x * x + y * y + z * z))
-        cos_inc = max(0.05, abs(float(pc @ R_cw[:, 2])) / dist)
-        return dist / (float(self._K[0, 0]) * math.sqrt(cos_inc))
+        cos_inc = max(0.05, abs(float(pc.dot(R_cw[:, 2]))) / dist)
+        return dist / (self._fx_canvas * math.sqrt(cos_inc))
+
+    def _pixels(self, rows: list[Any], scale: int) -> list[tuple[float, float]]:
+        """Pixels (u, v) of camera-frame points (x, y, z), z > 0, with the intrinsics at
+        1/``scale``: (x/z·f_x + c_x, y/z·f_y + c_y) in floats, the same operations and bits as
+        the matrix product (x/z, y/z)·K[:2, :2]ᵀ + K[:2, 2] of a K without skew (each of its
+        elements is one product plus an exact zero); with skew, that product."""
+        fc = self._K_diag[scale]
+        if fc is None:
+            K_xy_T, K_c = self._K_xy[scale]
+            pts = np.array(rows)
+            return [(u, v) for u, v in ((pts[:, :2] / pts[:, 2:3]).dot(K_xy_T) + K_c).tolist()]
+        fx, fy, cx, cy = fc
+        return [(x / z * fx + cx, y / z * fy + cy) for x, y, z in rows]
 
     def _top_corners(self, plat: FloatArray, yaw: float) -> FloatArray:
         """The top's corners (4×3, NED): forward (cos ψ, sin ψ, 0), right (−sin ψ, cos ψ, 0)."""
         cy_, sy_ = math.cos(yaw), math.sin(yaw)
         axes = np.array([[cy_, sy_, 0.0], [-sy_, cy_, 0.0]])
-        return np.asarray(self._corner_offsets_m @ axes + plat)
+        return np.asarray(self._corner_offsets_m.dot(axes) + plat)
 
-    def _top_covers_view(self, c: FloatArray, R_cw: FloatArray, plat: FloatArray, yaw: float,
-                         footprint: float) -> bool:
+    def _top_covers_view(self, c: FloatArray, R_cw: FloatArray, plat: FloatArray,
+                         footprint: float, top_cam: FloatArray | None) -> bool:
         """Whether the platform top hides the whole frame (then the ground is not drawn)."""
         p = self.pad
         Wc, Hc = self._canvas_wh
         if min(p.platform_length_m, p.platform_width_m) / footprint < min(Wc, Hc):
             return False  # too small to cover the frame
-        if c[2] >= float(plat[2]) - NEAR_M:
+        if top_cam is None:
             return False
-        top_cam = (self._top_corners(plat, yaw) - c) @ R_cw.T
         if (top_cam[:, 2] < NEAR_M).any():
             return False
-        q = (top_cam[:, :2] / top_cam[:, 2:3]) @ self._K[:2, :2].T + self._K[:2, 2]
+        q = np.array(self._pixels(top_cam.tolist(), 1))
         # every frame corner (2 px outside) on the inner side of every edge of the convex top
         corners = self._corners * 1.0 + np.sign(self._corners - self._corners.mean(axis=0)) * 2
         edges = np.roll(q, -1, axis=0) - q
@@ -538,8 +587,8 @@ class Renderer:
         return bool((cross > 0.0).all() or (cross < 0.0).all())
 
     def _ground_hole(self, c: FloatArray, R_cw: FloatArray, plat: FloatArray, yaw: float,
-                     level_footprint_m: float, win: _Window, hkg: int
-                     ) -> tuple[int, int, int, int] | None:
+                     level_footprint_m: float, win: _Window, hkg: int,
+                     top_cam: FloatArray | None) -> tuple[int, int, int, int] | None:
         """A rectangle of the window's ground pixels (1/d resolution, window coordinates,
         [x0, x1) × [y0, y1)) that no pixel of the frame depends on: the platform top's warp
         overwrites every full-resolution pixel that those ground pixels reach through the
@@ -555,12 +604,13 @@ class Renderer:
         side_px = min(self.pad.platform_length_m, self.pad.platform_width_m) / level_footprint_m
         if c[2] >= top_z - NEAR_M or max(0.0, side_px / d - 2 * m - 4) ** 2 < _MIN_HOLE_PX:
             return None  # the top's image (about side_px across) holds no hole worth it
-        top_cam = (self._top_corners(plat, yaw) - c) @ R_cw.T
-        if min(top_cam[:, 2].tolist()) < NEAR_M:
+        assert top_cam is not None  # the camera is above the top
+        rows = top_cam.tolist()
+        if min(r[2] for r in rows) < NEAR_M:
             return None
         K = self._K
-        q = (top_cam[:, :2] / top_cam[:, 2:3]) @ K[:2, :2].T + K[:2, 2]
-        xs, ys = sorted(q[:, 0].tolist()), sorted(q[:, 1].tolist())
+        q = self._pixels(rows, 1)
+        xs, ys = sorted(u for u, _ in q), sorted(v for _, v in q)
         rx0, rx1, ry0, ry1 = xs[1] + 3.0, xs[2] - 3.0, ys[1] + 3.0, ys[2] - 3.0
         # ground pixels i reach the full-resolution pixels d·(i ± m) ± d: all inside r
         hx0, hx1 = math.ceil(rx0 / d) + 1 + m, math.floor(rx1 / d) - m
@@ -575,11 +625,11 @@ class Renderer:
         lv = textures.platform_level_for(self._platform, level_footprint_m)
         cy_, sy_ = math.cos(yaw), math.sin(yaw)
         T_plat = np.array([[cy_, -sy_, plat[0]], [sy_, cy_, plat[1]], [0.0, 0.0, 1.0]])
-        Minv = _inv3(self._plane_homography(K, c, R_cw, top_z) @ T_plat @ lv.A)
+        Minv = _inv3(self._plane_homography(K, c, R_cw, top_z).dot(T_plat).dot(lv.A))
         # the full-resolution pixels the hole reaches: its ground pixels ± m, times d
         ax0, ax1 = d * (hx0 - m) - d, d * (hx1 - 1 + m) + d
         ay0, ay1 = d * (hy0 - m) - d, d * (hy1 - 1 + m) + d
-        t = np.array([[ax0, ay0, 1.0], [ax1, ay0, 1.0], [ax1, ay1, 1.0], [ax0, ay1, 1.0]]) @ Minv.T
+        t = np.array([[ax0, ay0, 1.0], [ax1, ay0, 1.0], [ax1, ay1, 1.0], [ax0, ay1, 1.0]]).dot(Minv.T)
         if min(t[:, 2].tolist()) <= 0.0:
             return None
         tx, ty = (t[:, 0] / t[:, 2]).tolist(), (t[:, 1] / t[:, 2]).tolist()
@@ -605,44 +655,47 @@ class Renderer:
             return np.full((h_s, w_s), _lit(o.platform_gray, lut), dtype=np.uint8)
         # footprint of a (downscaled) pixel on the ground along the optical axis
         axis_down = max(0.05, float(R_cw[2, 2]))  # world z of the optical axis
-        footprint = d * height_m / (float(self._K[0, 0]) * axis_down**1.5)
+        footprint = d * height_m / (self._fx_canvas * axis_down**1.5)
         g = self._ground
         level = g.level_for(footprint)
         # cv2.pyrUp puts its output pixel 2i on input pixel i: full-resolution u ↔ u/d
-        Minv = _inv3(self._S[d] @ self._plane_homography(self._K, c, R_cw, 0.0)
-                     @ self._ground_A[level])
+        Minv = _inv3(self._plane_homography(self._SK[d], c, R_cw, 0.0).dot(self._ground_A[level]))
         img: NDArray[Any]
         inside = outside = False
         if g.clutter is not None:
             # where the frame's corners fall on the clutter canvas (meaningless past the horizon)
-            corners = self._small_corners[d] @ Minv.T
+            corners = self._small_corners[d].dot(Minv.T)
             n = g.clutter[level].shape[0]
             if (corners[:, 2] > 0.0).all():
                 cr = corners[:, :2] / corners[:, 2:3]
                 inside = bool(((cr >= 1.0) & (cr <= n - 2.0)).all())
                 outside = bool((cr.max(axis=0) < -1.0).any() or (cr.min(axis=0) > n).any())
-        shift = _translation(win.x0 // d, win.y0 // d)  # window pixels → canvas pixels
+        shifted = bool(win.x0 or win.y0)
+        # window pixels → canvas pixels (built only when used: a window inside the canvas, or
+        # the clutter canvas)
+        shift = (_translation(win.x0 // d, win.y0 // d) if shifted or g.clutter is not None
+                 else _EYE3)
         if g.clutter is not None and inside:
-            img = _warp_around(g.clutter[level], Minv @ shift if win.x0 or win.y0 else Minv,
+            img = _warp_around(g.clutter[level], Minv.dot(shift) if shifted else Minv,
                                (w_s, h_s), hole, _lit(o.platform_gray, lut))
         else:
             # shift by whole periods so the frame centre samples the middle of the bare tile
             # (the same texture; warps whose taps fall inside the image take OpenCV's fast path)
-            q = Minv @ self._small_centre[d]
+            qx, qy, qw = Minv.dot(self._small_centre[d]).tolist()
             period = g.periods_px[level]
-            if q[2] > 0.0:
+            if qw > 0.0:
                 half = g.bare[level].shape[0] / 2.0
-                kx = round((half - q[0] / q[2]) / period) * period
-                ky = round((half - q[1] / q[2]) / period) * period
-                Mbare = _translation(kx, ky) @ Minv
+                kx = round((half - qx / qw) / period) * period
+                ky = round((half - qy / qw) / period) * period
+                Mbare = _translation(kx, ky).dot(Minv)
             else:
                 Mbare = Minv
-            if win.x0 or win.y0:
-                Mbare = Mbare @ shift
+            if shifted:
+                Mbare = Mbare.dot(shift)
             img = _warp_around(g.bare[level], Mbare, (w_s, h_s), hole,
                                _lit(o.platform_gray, lut))
             if g.clutter is not None and not outside:  # the canvas over the bare ground
-                self._overlay_clutter(img, g.clutter[level], Minv @ shift)
+                self._overlay_clutter(img, g.clutter[level], Minv.dot(shift))
         if blur is not None:  # motion blur, on the small image too
             img = cv2.filter2D(img, -1, blur, borderType=cv2.BORDER_REFLECT)
         if lut is not None:  # lighting, on the small image (it commutes with upsampling)
@@ -656,7 +709,7 @@ class Renderer:
         n = canvas.shape[0]
         x0, y0, x1, y1 = 0, 0, w_s, h_s
         corners = np.array([[-0.5, -0.5, 1.0], [n - 0.5, -0.5, 1.0], [n - 0.5, n - 0.5, 1.0],
-                            [-0.5, n - 0.5, 1.0]]) @ _inv3(Minv).T
+                            [-0.5, n - 0.5, 1.0]]).dot(_inv3(Minv).T)
         if np.all(corners[:, 2] > 0.0):  # the whole canvas in front of the camera
             px = corners[:, :2] / corners[:, 2:3]
             lo, hi = px.min(axis=0), px.max(axis=0)
@@ -666,7 +719,7 @@ class Renderer:
                 return
         roi = img[y0:y1, x0:x1]
         out = roi if roi.flags.c_contiguous else roi.copy()
-        cv2.warpPerspective(canvas, Minv @ _translation(x0, y0), (x1 - x0, y1 - y0), dst=out,
+        cv2.warpPerspective(canvas, Minv.dot(_translation(x0, y0)), (x1 - x0, y1 - y0), dst=out,
                             flags=cv2.INTER_LINEAR | cv2.WARP_INVERSE_MAP,
                             borderMode=cv2.BORDER_TRANSPARENT)
         if out is not roi:
@@ -674,9 +727,18 @@ class Renderer:
 
     def _fill_sky(self, img: Gray, R_cw: FloatArray, lut: Gray | None, win: _Window) -> None:
         """Paint where rays do not reach the ground (above the horizon) with the sky gray."""
-        # world-down component of the ray through pixel (u, v): a·u + b·v + e
-        row = R_cw[:, 2] @ self._K_inv
-        down = self._corners @ row[:2] + row[2]
+        # world-down component of the ray through pixel (u, v): a·u + b·v + e. First in
+        # floats, with a margin far above their rounding: when every frame corner's ray points
+        # clearly down, there is no sky (the exact test below would say the same)
+        r0, r1, r2 = R_cw[:, 2].tolist()
+        (i00, i01, i02), (i10, i11, i12), (i20, i21, i22) = self._K_inv_rows
+        a, b = r0 * i00 + r1 * i10 + r2 * i20, r0 * i01 + r1 * i11 + r2 * i21
+        e = r0 * i02 + r1 * i12 + r2 * i22
+        (u0, u1), (v0, v1) = self._corner_uv  # the frame's corners: a rectangle
+        if min(a * u0, a * u1) + min(b * v0, b * v1) + e > HORIZON_DOWN + self._sky_precheck_margin:
+            return
+        row = R_cw[:, 2].dot(self._K_inv)
+        down = self._corners.dot(row[:2]) + row[2]
         if (down > HORIZON_DOWN).all():  # the method: no Python-level wrapper per frame
             return
         sky = _clip_polygon(self._corners, -row[:2], HORIZON_DOWN - float(row[2]))
@@ -698,7 +760,7 @@ class Renderer:
                          origin: tuple[int, int], c: FloatArray, R_cw: FloatArray,
                          plat: FloatArray, yaw: float, pad_footprint_m: float, lut: Gray | None,
                          blur: NDArray[np.float32] | None, need: tuple[int, int, int, int],
-                         scale: int) -> None:
+                         scale: int, top_cam: FloatArray | None) -> None:
         """Draw the platform into img, the part from ``origin`` of a canvas with intrinsics K
         and size canvas_wh (everything is computed on the whole canvas, as for a full frame, so
         a window shows the same pixels), at 1/``scale`` of the full resolution; only what the
@@ -711,26 +773,35 @@ class Renderer:
         if c[2] >= top_z - NEAR_M:  # camera level with or below the top: not seen from above
             return
         cy_, sy_ = math.cos(yaw), math.sin(yaw)
-        top_cam = (self._top_corners(plat, yaw) - c) @ R_cw.T
-        clipped = min(top_cam[:, 2].tolist()) < NEAR_M
-        poly_cam = _clip_polygon(top_cam, np.array([0.0, 0.0, 1.0]), -NEAR_M) if clipped else top_cam
-        if len(poly_cam) < 3:
-            return
-        poly_px = (poly_cam[:, :2] / poly_cam[:, 2:3]) @ K[:2, :2].T + K[:2, 2]
-        silhouette = poly_px
+        assert top_cam is not None  # the camera is above the top
+        top_rows = top_cam.tolist()
+        clipped = min(r[2] for r in top_rows) < NEAR_M
+        if clipped:
+            poly_cam = _clip_polygon(top_cam, np.array([0.0, 0.0, 1.0]), -NEAR_M)
+            if len(poly_cam) < 3:
+                return
+            top_rows = poly_cam.tolist()
+        poly_uv = self._pixels(top_rows, scale)
+        xs, ys = [u for u, _ in poly_uv], [v for _, v in poly_uv]  # the silhouette's
         hull: NDArray[Any] | None = None  # the box's outline, 1/16 px, when its sides show
         if p.platform_height_m > 0.0 and not clipped:
-            bottom_cam = top_cam + p.platform_height_m * R_cw[:, 2]
-            if min(bottom_cam[:, 2].tolist()) >= NEAR_M:
-                b_px = (bottom_cam[:, :2] / bottom_cam[:, 2:3]) @ K[:2, :2].T + K[:2, 2]
-                allpts = np.concatenate((poly_px, b_px))
-                if float(np.abs(allpts).max()) < 1e5:
-                    silhouette = allpts
-                    hull = cv2.convexHull(np.rint(allpts * 16.0).astype(np.int32))
+            # the bottom's corners: top_cam + height · (the world's down in the camera frame)
+            ex, ey, ez = (p.platform_height_m * R_cw[:, 2]).tolist()
+            bottom_rows = [(x + ex, y + ey, z + ez) for x, y, z in top_rows]
+            if min(r[2] for r in bottom_rows) >= NEAR_M:
+                allpts = poly_uv + self._pixels(bottom_rows, scale)
+                au, av = [u for u, _ in allpts], [v for _, v in allpts]
+                if max(max(au), max(av)) < 1e5 and min(min(au), min(av)) > -1e5:
+                    xs, ys = au, av
+                    # np.rint and round() both round half to even
+                    hull = cv2.convexHull(np.array(
+                        [(round(u * 16.0), round(v * 16.0)) for u, v in allpts], dtype=np.int32))
         hk = 0 if blur is None else blur.shape[0] // 2
-        xs, ys = silhouette[:, 0].tolist(), silhouette[:, 1].tolist()
-        x0, y0 = max(0, math.floor(min(xs)) - 1 - hk), max(0, math.floor(min(ys)) - 1 - hk)
-        x1, y1 = min(Wc, math.ceil(max(xs)) + 2 + hk), min(Hc, math.ceil(max(ys)) + 2 + hk)
+        bx0, by0 = math.floor(min(xs)) - 1 - hk, math.floor(min(ys)) - 1 - hk
+        bx1, by1 = math.ceil(max(xs)) + 2 + hk, math.ceil(max(ys)) + 2 + hk
+        x0, y0, x1, y1 = max(0, bx0), max(0, by0), min(Wc, bx1), min(Hc, by1)
+        # the ROI holds the top's whole image (not clipped by the near plane or the canvas)
+        whole_top = not clipped and (x0, y0, x1, y1) == (bx0, by0, bx1, by1)
         if x0 >= x1 or y0 >= y1:
             return
         # S, the part of the ROI that the region's pixels read (the region, and around it what
@@ -773,19 +844,24 @@ class Renderer:
                 out[:, ix0 - x0 - sx0 : ix1 - x0 - sx0] = roi
         if hull is not None and buf is None:  # the sides, as the box's silhouette
             cv2.fillConvexPoly(out, hull - shift16, side_gray, lineType=cv2.LINE_AA, shift=4)
-        footprint = pad_footprint_m * float(self._K[0, 0] / K[0, 0])
+        footprint = pad_footprint_m * self._fx_ratio[scale]
         lv = textures.platform_level_for(self._platform, footprint)
-        T_plat = np.array([[cy_, -sy_, plat[0]], [sy_, cy_, plat[1]], [0.0, 0.0, 1.0]])
-        M = _translation(-x0, -y0) @ self._plane_homography(K, c, R_cw, top_z) @ T_plat @ lv.A
+        pn, pe = float(plat[0]), float(plat[1])
+        T_plat = np.array([[cy_, -sy_, pn], [sy_, cy_, pe], [0.0, 0.0, 1.0]])
+        M = _translation(-x0, -y0).dot(self._plane_homography(K, c, R_cw, top_z)).dot(T_plat).dot(lv.A)
         Minv = _inv3(M)
         if sx0 or sy0:
-            Minv = Minv @ _translation(sx0, sy0)  # S's pixels → the ROI's
+            Minv = Minv.dot(_translation(sx0, sy0))  # S's pixels → the ROI's
         size = (out.shape[1], out.shape[0])
-        src, Minv = self._lit_platform(lv, lut, Minv, size if out is not roi else None)
+        # S holding the top's whole image samples every texel: _lit_platform would relight
+        # the whole level anyway (its texel box would be the level), so it is not computed
+        sampled = None if out is roi or (self._skip_whole_relight and whole_top and (
+            sx0, sy0) == (0, 0) and size == (x1 - x0, y1 - y0)) else size
+        src, Minv = self._lit_platform(lv, lut, Minv, sampled)
         roi_hw = (y1 - y0, x1 - x0)
-        part = np.s_[sy0 : sy0 + size[1], sx0 : sx0 + size[0]]  # S in the ROI
+        part = (slice(sy0, sy0 + size[1]), slice(sx0, sx0 + size[0]))  # S in the ROI
         flags = cv2.INTER_LINEAR | cv2.WARP_INVERSE_MAP
-        poly16 = (np.rint(np.clip(poly_px - [x0, y0], -1e5, 1e5) * 16.0).astype(np.int32)
+        poly16 = (np.rint(np.clip(np.array(poly_uv) - [x0, y0], -1e5, 1e5) * 16.0).astype(np.int32)
                   if clipped or (blur is not None and hull is None) else None)
         if not clipped:
             cv2.warpPerspective(src, Minv, size, dst=out, flags=flags,
@@ -806,7 +882,7 @@ class Renderer:
             outline = outline.reshape(-1, 2)
             cv2.fillPoly(mask, [outline], 255, shift=4)
             cv2.polylines(mask, [outline], True, 255, thickness=2 * hk + 1, shift=4)
-            np.copyto(out, blurred, where=mask[part] > 0)
+            cv2.copyTo(blurred, mask[part], out)  # where the mask is set, in place
         if out is not roi:
             roi[...] = out[iy0 - y0 - sy0 : iy1 - y0 - sy0, ix0 - x0 - sx0 : ix1 - x0 - sx0]
 
@@ -831,7 +907,7 @@ class Renderer:
         if size is not None:
             w, h = size
             q = np.array([[0.0, 0.0, 1.0], [w - 1.0, 0.0, 1.0], [w - 1.0, h - 1.0, 1.0],
-                          [0.0, h - 1.0, 1.0]]) @ Minv.T
+                          [0.0, h - 1.0, 1.0]]).dot(Minv.T)
         if q is not None and min(q[:, 2].tolist()) > 0.0:  # all in front (w is affine)
             xs, ys = (q[:, 0] / q[:, 2]).tolist(), (q[:, 1] / q[:, 2]).tolist()
             if max(map(abs, xs + ys)) < 1e6:
@@ -839,7 +915,7 @@ class Renderer:
                 bx1, by1 = min(tw, math.ceil(max(xs)) + 3), min(th, math.ceil(max(ys)) + 3)
                 if bx0 < bx1 and by0 < by1 and (bx1 - bx0) * (by1 - by0) < th * tw:
                     part = np.asarray(cv2.LUT(lv.image[by0:by1, bx0:bx1], lut), dtype=np.uint8)
-                    return part, _translation(-bx0, -by0) @ Minv
+                    return part, _translation(-bx0, -by0).dot(Minv)
         cached = (lut, np.asarray(cv2.LUT(lv.image, lut), dtype=np.uint8))
         self._lit_cache[id(lv)] = cached
         return cached[1], Minv
@@ -861,22 +937,28 @@ class Renderer:
         camera frame: ẋ = −v_x/Z − ω_y, ẏ = −v_y/Z + ω_x (normalised coordinates; the
         interaction matrix at x = y = 0).
         """
+        w_cam = None if omega_body_radps is None else self._R_cam_body.dot(omega_body_radps)
+        return MotionBlur(*self._image_motion(c, R_cw, vel_ned_mps, w_cam, plane_z_m))
+
+    def _image_motion(self, c: FloatArray, R_cw: FloatArray, vel_ned_mps: FloatArray,
+                      w_cam: FloatArray | None, plane_z_m: float) -> tuple[float, float]:
+        """:meth:`motion_blur`'s (du, dv) with the angular rate already in the camera frame."""
         T = self.options.exposure_s
         if T <= 0.0:
-            return MotionBlur(0.0, 0.0)
+            return 0.0, 0.0
         xdot = ydot = 0.0
-        v = R_cw @ vel_ned_mps
         axis_down = float(R_cw[2, 2])
         height = plane_z_m - float(c[2])
         if axis_down > 0.05 and height > NEAR_M:
+            vx, vy, _ = R_cw.dot(vel_ned_mps).tolist()
             Z = height / axis_down
-            xdot -= v[0] / Z
-            ydot -= v[1] / Z
-        if omega_body_radps is not None:
-            w = self.camera.R_body_cam.T @ omega_body_radps
-            xdot -= w[1]
-            ydot += w[0]
-        return MotionBlur(self.camera.fx * xdot * T, self.camera.fy * ydot * T)
+            xdot -= vx / Z
+            ydot -= vy / Z
+        if w_cam is not None:
+            wx, wy, _ = w_cam.tolist()
+            xdot -= wy
+            ydot += wx
+        return self.camera.fx * xdot * T, self.camera.fy * ydot * T
 
     def draw_noise_pick(self) -> int:
         """The random choice of one frame's sensor noise (a noise frame and an offset): one
@@ -885,22 +967,29 @@ class Renderer:
         span = self._noise_margin + 1
         return int(self._rng.integers(max(1, len(self._noise)) * span * span))
 
-    def _sensor(self, frame: Gray, noise_pick: int, win: _Window) -> Gray:
-        """Gradient, noise and JPEG (lighting and blur are applied per layer)."""
+    def _sensor(self, frame: Gray, noise_pick: int, ox: int, oy: int,
+                dst: Gray | None = None) -> Gray:
+        """Gradient, noise and JPEG (lighting and blur are applied per layer) of ``frame``, the
+        frame's part from pixel (ox, oy). With ``dst`` (the same shape, or ``frame`` itself)
+        the gradient and the noise are written there (they are pixel-wise, so a region gets
+        them alone, as in the whole frame); JPEG's result is a new image."""
         o = self.options
         img: NDArray[Any] = frame
         H, W = img.shape
-        oy, ox = win.y0, win.x0
         if self._gradient is not None:
-            img = cv2.multiply(img, self._gradient[oy : oy + H, ox : ox + W], scale=1.0 / 255.0)
+            img = cv2.multiply(img, self._gradient[oy : oy + H, ox : ox + W], dst=dst,
+                               scale=1.0 / 255.0)
         if self._noise:
             span = self._noise_margin + 1
             k, rest = divmod(noise_pick % (len(self._noise) * span * span), span * span)
             dy, dx = divmod(rest, span)
             dy, dx = dy + oy, dx + ox
             pos, neg = self._noise[k]
-            img = cv2.add(img, pos[dy : dy + H, dx : dx + W])
+            img = cv2.add(img, pos[dy : dy + H, dx : dx + W], dst=dst)
             cv2.subtract(img, neg[dy : dy + H, dx : dx + W], dst=img)  # clip(I + n), in place
+        elif dst is not None and img is not dst:
+            dst[...] = img
+            img = dst
         if o.jpeg_quality is not None:
             ok, buf = cv2.imencode(".jpg", img, [cv2.IMWRITE_JPEG_QUALITY, o.jpeg_quality])
             decoded = cv2.imdecode(buf, cv2.IMREAD_GRAYSCALE) if ok else None
@@ -913,20 +1002,25 @@ class Renderer:
         gain, offset = self.lighting(t_s)
         if gain == 1.0 and offset == 0.0:
             return None
-        v = np.rint(self._levels * gain + offset)
-        lut = np.minimum(np.maximum(v, 0.0, out=v), 255.0, out=v).astype(np.uint8)  # clip
-        if self._last_lut is not None and (lut == self._last_lut).all():
+        v = self._levels * gain
+        v += offset
+        np.rint(v, out=v)
+        np.maximum(v, 0.0, out=v)  # clip, with two in-place ufuncs
+        lut = np.minimum(v, 255.0, out=v).astype(np.uint8)
+        key = lut.tobytes()  # comparing 256 bytes is quicker than (lut == last).all()
+        if self._last_lut is not None and key == self._last_lut_bytes:
             return self._last_lut  # the same object: the relit platform levels stay cached
-        self._last_lut = lut
+        self._last_lut, self._last_lut_bytes = lut, key
         return lut
 
     def lighting(self, t_s: float) -> tuple[float, float]:
         """Global gain and offset (DN) at time t_s: slow sinusoidal drifts with random phases."""
         o = self.options
         w = 2.0 * math.pi / o.light_period_s
-        gain = o.light_gain * (1.0 + o.light_gain_amplitude * math.sin(w * t_s + self._light_phase[0]))
+        phase_gain, phase_offset = self._light_phase_f
+        gain = o.light_gain * (1.0 + o.light_gain_amplitude * math.sin(w * t_s + phase_gain))
         offset = o.light_offset_dn + o.light_offset_amplitude_dn * math.sin(
-            w * t_s / 1.618 + self._light_phase[1])
+            w * t_s / 1.618 + phase_offset)
         return gain, offset
 
 
@@ -953,6 +1047,13 @@ def blur_kernel(blur: MotionBlur, max_px: float) -> NDArray[np.float32]:
     """
     q = BLUR_QUANTUM_PX
     return _blur_kernel(round(blur.du_px / q), round(blur.dv_px / q), round(max_px / q))
+
+
+def _kernel_for(du_px: float, dv_px: float, scale: float, max_px: float) -> NDArray[np.float32]:
+    """``blur_kernel(MotionBlur(du_px, dv_px).scaled(scale), max_px)``, the same arithmetic
+    without the two objects."""
+    q = BLUR_QUANTUM_PX
+    return _blur_kernel(round(du_px * scale / q), round(dv_px * scale / q), round(max_px / q))
 
 
 @functools.lru_cache(maxsize=4096)
