@@ -207,14 +207,20 @@ class _Out:
     plan: Plan | None
 
 
-def _plan(rng: np.random.Generator, n: int = 20, read_only: bool = True) -> Plan:
-    times = np.arange(n + 1, dtype=np.float64) * 0.05
-    states = rng.normal(size=(6, n + 1))
-    controls = rng.normal(size=(3, n))
+def _plan_of(states: np.ndarray, controls: np.ndarray, times: np.ndarray,
+             read_only: bool) -> Plan:
+    """A plan of copies of these arrays, read-only (the planner's) or writeable."""
+    plan = Plan(states.copy(), controls.copy(), times.copy(), 1.0, 3, PlanStatus.CONVERGED,
+                0.0, "test")
     if read_only:
-        for a in (times, states, controls):
+        for a in (plan.times_s, plan.states, plan.controls):
             a.setflags(write=False)
-    return Plan(states, controls, times, 1.0, 3, PlanStatus.CONVERGED, 0.0, "test")
+    return plan
+
+
+def _plan(rng: np.random.Generator, n: int = 20, read_only: bool = True) -> Plan:
+    return _plan_of(rng.normal(size=(6, n + 1)), rng.normal(size=(3, n)),
+                    np.arange(n + 1, dtype=np.float64) * 0.05, read_only)
 
 
 def test_sampling_a_plan_interpolates_as_the_array_expression() -> None:
@@ -270,11 +276,7 @@ def test_the_supervisor_flies_a_read_only_and_a_writeable_plan_the_same(paper: P
     base = _plan(rng, n=40, read_only=False)
     outs = []
     for read_only in (True, False):
-        plan = Plan(base.states.copy(), base.controls.copy(), base.times_s.copy(), 1.0, 3,
-                    PlanStatus.CONVERGED, 0.0, "test")
-        if read_only:
-            for a in (plan.states, plan.controls, plan.times_s):
-                a.setflags(write=False)
+        plan = _plan_of(base.states, base.controls, base.times_s, read_only)
         s = Supervisor(paper, start=StartMode.HOVER)
         s.state = sup.State.APPROACH
         s._entered_t_s = 0.0
@@ -399,12 +401,7 @@ def test_the_pose_history_interpolates_and_extrapolates_as_the_array_code(
 
 def _uneven_plan(rng: np.random.Generator, n: int, read_only: bool) -> Plan:
     times = np.concatenate([[0.0], np.cumsum(rng.uniform(0.005, 0.05, n))])
-    plan = Plan(rng.normal(size=(6, n + 1)), rng.normal(size=(3, n)), times, 1.0, 3,
-                PlanStatus.CONVERGED, 0.0, "test")
-    if read_only:
-        for a in (plan.times_s, plan.states, plan.controls):
-            a.setflags(write=False)
-    return plan
+    return _plan_of(rng.normal(size=(6, n + 1)), rng.normal(size=(3, n)), times, read_only)
 
 
 def test_a_plans_columns_sample_as_the_array_code() -> None:
@@ -451,11 +448,7 @@ def test_following_a_plan_on_floats_is_the_array_code(paper: Profile, kind: Setp
     base = _uneven_plan(rng, 40, False)
     runs = []
     for read_only in (True, False):
-        plan = Plan(base.states.copy(), base.controls.copy(), base.times_s.copy(), 1.0, 3,
-                    PlanStatus.CONVERGED, 0.0, "test")
-        if read_only:
-            for a in (plan.states, plan.controls, plan.times_s):
-                a.setflags(write=False)
+        plan = _plan_of(base.states, base.controls, base.times_s, read_only)
         s = Supervisor(paper, start=StartMode.HOVER)
         s.state, s._kind = state, kind
         s._latch_pad = (np.array([0.4, -0.2, -0.3]), np.array([0.3, 0.1, 0.0]),
