@@ -15,6 +15,7 @@ as PX4 and ArduPilot report them.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from functools import cached_property
 
@@ -63,16 +64,27 @@ def rot_to_euler(R: FloatArray) -> tuple[float, float, float]:
     return roll, pitch, yaw
 
 
+_F64 = np.dtype(np.float64)
+_F64_NUM = _F64.num  # (an unpickled array has a dtype of its own, equal, not the same)
+
+
+def _floats4(q: FloatArray) -> Iterable[float]:
+    """A quaternion's numbers as floats, to unpack: a float64 4-vector by one ``tolist`` (the
+    same doubles), anything else as ``(float(v) for v in q)`` did (lazily, the same errors)."""
+    if type(q) is np.ndarray and (q.dtype is _F64 or q.dtype.num == _F64_NUM) and q.shape == (4,):
+        return q.tolist()
+    return map(float, q)
+
+
 def quat_to_rot(q: FloatArray) -> FloatArray:
     """Rotation matrix of a unit quaternion (w, x, y, z)."""
-    w, x, y, z = (float(v) for v in q)
-    return np.array(
-        [
-            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-        ]
-    )
+    w, x, y, z = _floats4(q)
+    # built flat and reshaped (a nested list costs NumPy ≈ 0.4 µs more): the same doubles
+    return np.array([
+        1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
+        2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
+        2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y),
+    ]).reshape(3, 3)
 
 
 def rot_to_quat(R: FloatArray) -> FloatArray:
@@ -101,8 +113,11 @@ def rot_to_quat(R: FloatArray) -> FloatArray:
 
 def quat_mul(a: FloatArray, b: FloatArray) -> FloatArray:
     """Hamilton product a ⊗ b (so R(a ⊗ b) = R(a) R(b))."""
-    aw, ax, ay, az = (float(v) for v in a)
-    bw, bx, by, bz = (float(v) for v in b)
+    # _floats4 of each, inline (the sensors' every period: two lists of floats)
+    aw, ax, ay, az = (a.tolist() if type(a) is np.ndarray and (a.dtype is _F64 or a.dtype.num
+                      == _F64_NUM) and a.shape == (4,) else map(float, a))
+    bw, bx, by, bz = (b.tolist() if type(b) is np.ndarray and (b.dtype is _F64 or b.dtype.num
+                      == _F64_NUM) and b.shape == (4,) else map(float, b))
     return np.array(
         [
             aw * bw - ax * bx - ay * by - az * bz,

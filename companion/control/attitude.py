@@ -27,6 +27,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from companion.control.mixer import Mixer, RotorSpeeds
+from companion.frozen import positional_builder
 from companion.geometry import wrap_angle
 from companion.profile import GRAVITY_MPS2, Profile
 
@@ -118,7 +119,11 @@ def attitude_from_accel(
     horizontal acceleration. A non-finite component is treated as zero (hover), and components
     are clipped to ±``MAX_COMMAND_MPS2``, so the result is always finite.
     """
-    a_n, a_e, a_d = _sane(a_n_mps2), _sane(a_e_mps2), _sane(a_d_mps2)
+    # _sane of each component; the common case (strictly within: the number itself) inline
+    m = MAX_COMMAND_MPS2
+    a_n = a_n_mps2 if -m < a_n_mps2 < m else _sane(a_n_mps2)
+    a_e = a_e_mps2 if -m < a_e_mps2 < m else _sane(a_e_mps2)
+    a_d = a_d_mps2 if -m < a_d_mps2 < m else _sane(a_d_mps2)
     yaw = yaw_rad if math.isfinite(yaw_rad) else 0.0
     g = GRAVITY_MPS2
     c, s = math.cos(yaw), math.sin(yaw)
@@ -131,7 +136,7 @@ def attitude_from_accel(
         if tilt > max_tilt:
             phi, theta = phi * max_tilt / tilt, theta * max_tilt / tilt
         d_w_f = -params.mass_kg * a_d / (8.0 * params.k_f_n_per_rad2ps2 * w_h)  # eq. (46)
-        return AttitudeSetpoint(phi, theta, yaw, d_w_f)
+        return _setpoint(phi, theta, yaw, d_w_f)
     # exact: thrust T along −z_body with T·R e3 = m (g e3 − a); b = R_z(−ψ)(g e3 − a)
     fx = -(a_n * c + a_e * s)
     fy = -(-a_n * s + a_e * c)
@@ -145,7 +150,17 @@ def attitude_from_accel(
     phi = math.asin(-fy / norm)
     thrust_n = params.mass_kg * norm
     w_total = math.sqrt(thrust_n / (4.0 * params.k_f_n_per_rad2ps2))
-    return AttitudeSetpoint(phi, theta, yaw, w_total - w_h)
+    return _setpoint(phi, theta, yaw, w_total - w_h)
+
+
+_build_attitude = positional_builder(AttitudeSetpoint)
+
+
+def _setpoint(roll_rad: float, pitch_rad: float, yaw_rad: float,
+              collective_radps: float) -> AttitudeSetpoint:
+    """``AttitudeSetpoint(roll, pitch, yaw, collective)``, the rates at their defaults, built
+    without the frozen dataclass's ``__init__`` (1000 Hz in the Python inner loop)."""
+    return _build_attitude(roll_rad, pitch_rad, yaw_rad, collective_radps, 0.0, 0.0, 0.0)
 
 
 def accel_from_pva(

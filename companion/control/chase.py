@@ -28,6 +28,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from companion.control.setpoint import floats3, limit_norm
+from companion.frozen import positional_builder
 from companion.geometry import rot_z
 from companion.profile import ControlGains, Safety
 
@@ -111,45 +112,67 @@ class HoverChase:
 
         # on Python floats, axis by axis: the same IEEE operations as the NumPy version on
         # 3-vectors (an overflow gives ±inf, inf − inf NaN, silently, as under np.errstate),
-        # without a NumPy call each; tests/test_period_fast_paths.py checks the two agree
+        # without a NumPy call each; tests/test_period_fast_paths.py checks the two agree,
+        # tests/test_control_period_speed.py this unrolled form against session 4's loops
         ff_in = inputs.station_accel_ned_mps2
-        vectors = [floats3(v) for v in (
-            inputs.station_pos_ned_m, inputs.station_vel_ned_mps,
-            inputs.vehicle_pos_ned_m, inputs.vehicle_vel_ned_mps)]
-        ff = [0.0, 0.0, 0.0] if ff_in is None else floats3(ff_in)
-        if not all(map(math.isfinite, (*vectors[0], *vectors[1], *vectors[2], *vectors[3], *ff))):
+        s0, s1, s2 = floats3(inputs.station_pos_ned_m)
+        w0, w1, w2 = floats3(inputs.station_vel_ned_mps)
+        p0, p1, p2 = floats3(inputs.vehicle_pos_ned_m)
+        v0, v1, v2 = floats3(inputs.vehicle_vel_ned_mps)
+        f0, f1, f2 = (0.0, 0.0, 0.0) if ff_in is None else floats3(ff_in)
+        # one sum: finite only if every term is; finite terms that overflow it are checked
+        # one by one
+        if not (math.isfinite(s0 + s1 + s2 + w0 + w1 + w2 + p0 + p1 + p2 + v0 + v1 + v2
+                              + f0 + f1 + f2)
+                or all(map(math.isfinite, (s0, s1, s2, w0, w1, w2, p0, p1, p2, v0, v1, v2,
+                                           f0, f1, f2)))):
             zero = np.zeros(3)
-            return ChaseOutput(t_s, zero, zero, self.integral_ned_m_s, False, False, False)
-        station_pos, station_vel, pos, vel = vectors
+            return _output(t_s, zero, zero, self.integral_ned_m_s, False, False, False)
         kp, kd, ki, lim, integral = self._kp, self._kd, self._ki, self._i_limit, self._integral
 
-        e = [station_pos[i] - pos[i] for i in range(3)]  # ᵗr − ᵇr
+        e0, e1, e2 = s0 - p0, s1 - p1, s2 - p2  # ᵗr − ᵇr
         # ᵗṙ − ᵇṙ: the target velocity as feed-forward (eq. 40)
-        e_dot = [station_vel[i] - vel[i] for i in range(3)]
+        d0, d1, d2 = w0 - v0, w1 - v1, w2 - v2
         # np.clip's NaN passes through min/max as well (max(nan, x) is nan)
-        candidate = [min(max(integral[i] + e[i] * dt, -lim), lim) for i in range(3)]
-        pd = [kp[i] * e[i] + kd[i] * e_dot[i] for i in range(3)]
-        raw = [pd[i] + ki[i] * candidate[i] for i in range(3)]  # eq. 38
-
-        sat_h = not math.hypot(raw[0], raw[1]) <= self._a_h
-        sat_v = not abs(raw[2]) <= self._a_v
+        c0 = min(max(integral[0] + e0 * dt, -lim), lim)
+        c1 = min(max(integral[1] + e1 * dt, -lim), lim)
+        c2 = min(max(integral[2] + e2 * dt, -lim), lim)
+        pd0 = kp[0] * e0 + kd[0] * d0
+        pd1 = kp[1] * e1 + kd[1] * d1
+        pd2 = kp[2] * e2 + kd[2] * d2
+        k0, k1, k2 = ki
+        # eq. 38
+        sat_h = not math.hypot(pd0 + k0 * c0, pd1 + k1 * c1) <= self._a_h
+        sat_v = not abs(pd2 + k2 * c2) <= self._a_v
         # anti-windup: integrate only where the output does not saturate
-        if not sat_h and math.isfinite(candidate[0]) and math.isfinite(candidate[1]):
-            integral[0], integral[1] = candidate[0], candidate[1]
-        if not sat_v and math.isfinite(candidate[2]):
-            integral[2] = candidate[2]
+        if not sat_h and math.isfinite(c0) and math.isfinite(c1):
+            integral[0], integral[1] = c0, c1
+        if not sat_v and math.isfinite(c2):
+            integral[2] = c2
         # an overflowed axis saturates towards its sign (inf − inf: that axis commands nothing)
-        u = [_saturated(pd[i] + ki[i] * integral[i]) for i in range(3)]
-        ax, ay, _ = limit_norm(u[0], u[1], self._a_h)
-        az = min(max(u[2], -self._a_v), self._a_v)
-        if ff[0] or ff[1] or ff[2]:
+        u0 = pd0 + k0 * integral[0]
+        u1 = pd1 + k1 * integral[1]
+        u2 = pd2 + k2 * integral[2]
+        if not math.isfinite(u0 + u1 + u2):
+            u0, u1, u2 = _saturated(u0), _saturated(u1), _saturated(u2)
+        ax, ay, _ = limit_norm(u0, u1, self._a_h)
+        az = min(max(u2, -self._a_v), self._a_v)
+        if f0 or f1 or f2:
             # the station's own acceleration on top of the (gently limited) PID: a steady turn
             # is flown as the station turns; only the whole airframe limit applies to the sum
-            ax, ay, _ = limit_norm(ax + ff[0], ay + ff[1], self._a_h_max)
-            az = min(max(az + ff[2], -self._a_v), self._a_v)
-        return ChaseOutput(
-            t_s, np.array([ax, ay, az]), np.array(e), self.integral_ned_m_s, sat_h, sat_v, True
-        )
+            ax, ay, _ = limit_norm(ax + f0, ay + f1, self._a_h_max)
+            az = min(max(az + f2, -self._a_v), self._a_v)
+        return _output(t_s, np.array([ax, ay, az]), np.array([e0, e1, e2]),
+                       np.array(integral), sat_h, sat_v, True)
+
+
+_build_output = positional_builder(ChaseOutput)
+
+
+def _output(t_s: float, accel: FloatArray, error: FloatArray, integral: FloatArray,
+            sat_h: bool, sat_v: bool, valid: bool) -> ChaseOutput:
+    """``ChaseOutput(...)`` without the frozen dataclass's ``__init__``."""
+    return _build_output(t_s, accel, error, integral, sat_h, sat_v, valid)
 
 
 def _saturated(x: float) -> float:

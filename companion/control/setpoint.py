@@ -23,6 +23,7 @@ from enum import Enum
 import numpy as np
 from numpy.typing import NDArray
 
+from companion.frozen import positional_builder
 from companion.geometry import wrap_angle
 from companion.profile import Safety
 
@@ -67,6 +68,22 @@ class ClampedSetpoint:
         return ClampFlag.NON_FINITE in self.flags
 
 
+_build_setpoint = positional_builder(Setpoint)
+_build_clamped = positional_builder(ClampedSetpoint)
+
+
+def new_setpoint(t_s: float, kind: SetpointKind, accel_ned_mps2: FloatArray, yaw_rad: float,
+                 pos_ned_m: FloatArray | None = None,
+                 vel_ned_mps: FloatArray | None = None) -> Setpoint:
+    """``Setpoint(...)`` without the frozen dataclass's ``__init__`` (companion.frozen)."""
+    return _build_setpoint(t_s, kind, accel_ned_mps2, yaw_rad, pos_ned_m, vel_ned_mps)
+
+
+def _new_clamped(sp: Setpoint, flags: frozenset[ClampFlag]) -> ClampedSetpoint:
+    """``ClampedSetpoint(sp, flags)`` as :func:`new_setpoint` builds a setpoint."""
+    return _build_clamped(sp, flags)
+
+
 def _all_finite(*values: object) -> bool:
     for v in values:
         if v is None:
@@ -99,10 +116,16 @@ def limit_norm(x: float, y: float, limit: float) -> tuple[float, float, bool]:
     return ux * s, uy * s, True
 
 
+_F64 = np.dtype(np.float64)  # NumPy's float64 dtype (the one its float arrays share)
+_F64_NUM = _F64.num  # (an unpickled array has a dtype of its own, equal, not the same)
+_NO_FLAGS: frozenset[ClampFlag] = frozenset()
+_TWO_PI = 2.0 * math.pi  # the double wrap_angle computes
+
+
 def floats3(v: object) -> list[float]:
     """A 3-vector (NED) as three floats, or ValueError naming its shape (setpoints, the chase)."""
-    if type(v) is np.ndarray and v.dtype == np.float64 and v.shape == (3,):
-        return list(v.tolist())  # the common case, without NumPy's conversions
+    if type(v) is np.ndarray and (v.dtype is _F64 or v.dtype.num == _F64_NUM) and v.shape == (3,):
+        return v.tolist()  # the common case: a fresh list
     a = np.asarray(v, dtype=np.float64).reshape(-1)
     if a.shape != (3,):
         raise ValueError(f"a setpoint vector must have 3 entries (NED), got shape {a.shape}")
@@ -165,36 +188,63 @@ def clamp_setpoint(
     """
     # on Python floats: the same IEEE operations as NumPy's on 3-vectors, without a NumPy
     # call each (this runs every period); tests/test_period_fast_paths.py checks it against
-    # the NumPy original
+    # the NumPy original, tests/test_control_period_speed.py against session 4's float code
+    kind = sp.kind
+    t_s, yaw = sp.t_s, sp.yaw_rad
     accel = floats3(sp.accel_ned_mps2)
-    pos = None if sp.pos_ned_m is None else floats3(sp.pos_ned_m)
-    vel = None if sp.vel_ned_mps is None else floats3(sp.vel_ned_mps)
-    flags: set[ClampFlag] = set()
-    pva_complete = sp.kind is not SetpointKind.PVA or (pos is not None and vel is not None)
-    if not (pva_complete and _finite_scalars(sp.t_s, sp.yaw_rad, *accel, *(pos or ()),
-                                             *(vel or ()))):
-        hold = hold_setpoint(sp.t_s, sp.kind, hold_yaw_rad, hold_pos_ned_m)
-        return ClampedSetpoint(hold, frozenset({ClampFlag.NON_FINITE}))
+    p_in, v_in = sp.pos_ned_m, sp.vel_ned_mps
+    pos = None if p_in is None else floats3(p_in)
+    vel = None if v_in is None else floats3(v_in)
+    ax, ay, az = accel
+    pva = kind is SetpointKind.PVA
+    finite = not pva or (pos is not None and vel is not None)
+    if finite:
+        if type(t_s) is float and type(yaw) is float:
+            # one sum: finite only if every term is (a non-finite term makes it ±inf or NaN);
+            # finite terms may still overflow it, then they are checked one by one
+            total = t_s + yaw + ax + ay + az
+            if pos is not None:
+                total += pos[0] + pos[1] + pos[2]
+            if vel is not None:
+                total += vel[0] + vel[1] + vel[2]
+            finite = math.isfinite(total) or _finite_scalars(t_s, yaw, *accel, *(pos or ()),
+                                                             *(vel or ()))
+        else:
+            finite = _finite_scalars(t_s, yaw, *accel, *(pos or ()), *(vel or ()))
+    if not finite:
+        hold = hold_setpoint(t_s, kind, hold_yaw_rad, hold_pos_ned_m)
+        return _new_clamped(hold, frozenset({ClampFlag.NON_FINITE}))
 
-    ax, ay, hit = limit_norm(accel[0], accel[1], safety.max_horizontal_accel_mps2)
-    if hit:
-        flags.add(ClampFlag.HORIZONTAL_ACCEL)
+    flags: set[ClampFlag] | None = None
+    a_h = safety.max_horizontal_accel_mps2
+    # within the limit with a margin (|x| + |y| ≥ the norm, 0.1 % ≫ the rounding of
+    # limit_norm's test): limit_norm would give (x, y) back; (0, 0) it gives as +0.0
+    if not 0.0 < abs(ax) + abs(ay) <= 0.999 * a_h:
+        ax, ay, hit = limit_norm(ax, ay, a_h)
+        if hit:
+            flags = {ClampFlag.HORIZONTAL_ACCEL}
     a_v = safety.max_vertical_accel_mps2
-    az, hit = _limit_vertical(accel[2], a_v, a_v)
-    if hit:
-        flags.add(ClampFlag.VERTICAL_ACCEL)
+    if not -a_v <= az <= a_v:  # (within, _limit_vertical gives az itself)
+        az = a_v if az > a_v else -a_v
+        flags = {ClampFlag.VERTICAL_ACCEL} if flags is None else flags | {ClampFlag.VERTICAL_ACCEL}
 
-    v_veh = _governed_velocity(vehicle_vel_ned_mps)
-    if v_veh is not None:
-        # after the norm limits: the governor only removes components, so they still hold
-        ax, ay, az, hit_h, hit_v = _speed_governor(ax, ay, az, v_veh, safety)
-        if hit_h:
-            flags.add(ClampFlag.HORIZONTAL_SPEED)
-        if hit_v:
-            flags.add(ClampFlag.VERTICAL_SPEED)
+    if vehicle_vel_ned_mps is not None:
+        v_veh = _governed_velocity(vehicle_vel_ned_mps)
+        # the governor acts only at a speed limit (otherwise it changes nothing)
+        if v_veh is not None and (
+                math.hypot(v_veh[0], v_veh[1]) >= safety.max_horizontal_speed_mps
+                or v_veh[2] >= safety.max_descent_mps or v_veh[2] <= -safety.max_climb_mps):
+            # after the norm limits: the governor only removes components, so they still hold
+            ax, ay, az, hit_h, hit_v = _speed_governor(ax, ay, az, v_veh, safety)
+            flags = set() if flags is None else flags
+            if hit_h:
+                flags.add(ClampFlag.HORIZONTAL_SPEED)
+            if hit_v:
+                flags.add(ClampFlag.VERTICAL_SPEED)
 
-    if sp.kind is SetpointKind.PVA:
+    if pva:
         assert pos is not None and vel is not None
+        flags = set() if flags is None else flags
         vx, vy, hit = limit_norm(vel[0], vel[1], safety.max_horizontal_speed_mps)
         if hit:
             flags.add(ClampFlag.HORIZONTAL_SPEED)
@@ -208,10 +258,12 @@ def clamp_setpoint(
                 pos = [pos[0], pos[1], ceiling_z]
                 flags.add(ClampFlag.ALTITUDE)
 
-    # (an acceleration setpoint's position and velocity, if any, pass through unclamped)
-    out = Setpoint(sp.t_s, sp.kind, np.array([ax, ay, az]), wrap_angle(sp.yaw_rad),
-                   None if pos is None else np.array(pos), None if vel is None else np.array(vel))
-    return ClampedSetpoint(out, frozenset(flags))
+    # (an acceleration setpoint's position and velocity, if any, pass through unclamped);
+    # the yaw wrapped as wrap_angle does
+    out = new_setpoint(t_s, kind, np.array([ax, ay, az]), (yaw + math.pi) % _TWO_PI - math.pi,
+                       None if pos is None else np.array(pos),
+                       None if vel is None else np.array(vel))
+    return _new_clamped(out, _NO_FLAGS if not flags else frozenset(flags))
 
 
 def _governed_velocity(v: FloatArray | None) -> list[float] | None:

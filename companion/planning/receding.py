@@ -24,6 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
+from companion.frozen import positional_builder
 from companion.planning.casadi_ddp import CasadiPass
 from companion.planning.ddp import DdpSolver, Pass, Plan, SolverOptions
 from companion.planning.problem import (
@@ -61,9 +62,13 @@ class TargetPrediction:
         return cls(pos, vel, pos + vel * horizon_s, vel, float(heading_rad))
 
     def is_finite(self) -> bool:
-        return (all(map(_finite_vec3, (self.pos_now_ned_m, self.vel_now_ned_mps,
-                                       self.pos_final_ned_m, self.vel_final_ned_mps)))
+        return (_finite_vec3s(self.pos_now_ned_m, self.vel_now_ned_mps, self.pos_final_ned_m,
+                              self.vel_final_ned_mps)
                 and math.isfinite(self.heading_rad))
+
+
+_F64 = np.dtype(np.float64)
+_F64_NUM = _F64.num  # (an unpickled array has a dtype of its own, equal, not the same)
 
 
 def _finite_vec3(a: object) -> bool:
@@ -71,6 +76,9 @@ def _finite_vec3(a: object) -> bool:
     math.isfinite on their list, ≈ 5× cheaper than NumPy's calls at this size; anything else
     (and arrays of other things: complex, strings, objects) through NumPy."""
     if type(a) is np.ndarray and a.shape == (3,):
+        if a.dtype is _F64 or a.dtype.num == _F64_NUM:  # one sum: finite only if x, y, z are (or overflowing, see below)
+            x, y, z = a.tolist()
+            return math.isfinite(x + y + z) or all(map(math.isfinite, (x, y, z)))
         try:
             return all(map(math.isfinite, a.tolist()))
         except TypeError:
@@ -80,6 +88,23 @@ def _finite_vec3(a: object) -> bool:
     except (TypeError, ValueError):
         return False
     return arr.shape == (3,) and bool(np.all(np.isfinite(arr)))
+
+
+def _finite_vec3s(*vectors: object) -> bool:
+    """``all(map(_finite_vec3, vectors))``; float64 3-vectors (every period's case) by one sum
+    of all their numbers (finite only if every number is; one that overflows: one by one)."""
+    total = 0.0
+    try:
+        for a in vectors:
+            if not (type(a) is np.ndarray and (a.dtype is _F64 or a.dtype.num == _F64_NUM)):
+                return all(map(_finite_vec3, vectors))
+            # (no shape test: only a float64 array of shape (3,) gives three floats here;
+            # another length fails to unpack, more dimensions give lists that cannot be added)
+            x, y, z = a.tolist()
+            total += x + y + z
+    except (ValueError, TypeError):
+        return all(map(_finite_vec3, vectors))
+    return math.isfinite(total) or all(map(_finite_vec3, vectors))
 
 
 class PlannerStatus(Enum):
@@ -146,7 +171,14 @@ class PlannerOutput:
 def clamp_accel(a: FloatArray, safety: Safety) -> FloatArray:
     """Finite acceleration within the profile's limits (horizontal norm, vertical magnitude)."""
     # plain floats (a 3-vector each period): the same IEEE operations as on the array
-    x, y, z = (v if math.isfinite(v) else 0.0 for v in np.asarray(a, dtype=np.float64).tolist())
+    x, y, z = np.asarray(a, dtype=np.float64).tolist()
+    return _clamp3(x, y, z, safety)
+
+
+def _clamp3(x: float, y: float, z: float, safety: Safety) -> FloatArray:
+    """:func:`clamp_accel` of (x, y, z)."""
+    if not math.isfinite(x + y + z):  # (a finite sum: all three are)
+        x, y, z = (v if math.isfinite(v) else 0.0 for v in (x, y, z))
     h = math.hypot(x, y)
     if h > safety.max_horizontal_accel_mps2:
         s = safety.max_horizontal_accel_mps2 / h
@@ -174,6 +206,7 @@ class RecedingHorizonPlanner:
         self.solver = DdpSolver(self.problem, pass_impl, SolverOptions.from_profile(planner_cfg),
                                 timer)
         self.replan_period_s = 1.0 / planner_cfg.replan_rate_hz
+        self._steps = (self.problem, self.problem.n_steps, self.problem.dt_s)
         self.reset()
 
     @property
@@ -182,6 +215,10 @@ class RecedingHorizonPlanner:
 
     def reset(self) -> None:
         self._plan: Plan | None = None
+        # the read-only plan's controls as floats, one list per step (see _command)
+        self._controls_of: Plan | None = None
+        self._controls_safety: Safety | None = None
+        self._controls: list[FloatArray | None] = []
         self._plan_t0_s = math.nan
         self._last_solve_t_s = -math.inf
         self._latched = False
@@ -214,11 +251,26 @@ class RecedingHorizonPlanner:
         if self._plan is None:
             return np.zeros(N_CONTROL), False
         tau = t_s - self._plan_t0_s
-        N = self.problem.n_steps
-        if tau >= N * self.problem.dt_s - 1e-12:
+        problem = self.problem
+        if self._steps[0] is not problem:  # (dt_s is a property: the problem's, kept)
+            self._steps = (problem, problem.n_steps, problem.dt_s)
+        _, N, dt = self._steps
+        if tau >= N * dt - 1e-12:
             return np.zeros(N_CONTROL), True
-        k = min(max(math.floor(tau / self.problem.dt_s + 1e-9), 0), N - 1)
-        return clamp_accel(self._plan.controls[:, k], self.safety), False
+        k = min(max(math.floor(tau / dt + 1e-9), 0), N - 1)
+        plan = self._plan
+        U = plan.controls
+        if type(U) is not np.ndarray or U.dtype.num != _F64_NUM or U.flags.writeable:
+            return clamp_accel(U[:, k], self.safety), False
+        if self._controls_of is not plan or self._controls_safety is not self.safety:
+            # a read-only plan's numbers (and frozen limits): each step clamped once, when asked
+            self._controls = [None] * U.shape[1]
+            self._controls_of, self._controls_safety = plan, self.safety
+        u = self._controls[k]
+        if u is None:
+            x, y, z = U[:, k].tolist()
+            u = self._controls[k] = _clamp3(x, y, z, self.safety)
+        return u.copy(), False  # (a fresh array each time, as before)
 
     def _output(self, t_s: float, status: PlannerStatus, solve: SolveStats | None
                 ) -> PlannerOutput:
@@ -227,7 +279,8 @@ class RecedingHorizonPlanner:
             status = PlannerStatus.NO_PLAN
         elif ended and status in (PlannerStatus.FOLLOWING, PlannerStatus.LATCHED):
             status = PlannerStatus.PLAN_ENDED
-        return PlannerOutput(t_s, cmd, status, self._latched, self._plan, self._plan_t0_s, solve)
+        return _planner_output(t_s, cmd, status, self._latched, self._plan, self._plan_t0_s,
+                               solve)
 
     # --- the step ----------------------------------------------------------------------------
 
@@ -266,10 +319,17 @@ class RecedingHorizonPlanner:
     def step(self, t_s: float, vehicle_pos_ned: FloatArray, vehicle_vel_ned: FloatArray,
              target: TargetPrediction) -> PlannerOutput:
         """Replan when due, then give the acceleration to apply at ``t_s``."""
-        pos = np.asarray(vehicle_pos_ned, dtype=np.float64)
-        vel = np.asarray(vehicle_vel_ned, dtype=np.float64)
-        if not (math.isfinite(t_s) and _finite_vec3(pos) and _finite_vec3(vel)
-                and target.is_finite()):
+        # (native float64 arrays, every period's case, are their own np.asarray)
+        pos = (vehicle_pos_ned if type(vehicle_pos_ned) is np.ndarray
+               and (vehicle_pos_ned.dtype is _F64 or vehicle_pos_ned.dtype == _F64)
+               else np.asarray(vehicle_pos_ned, dtype=np.float64))
+        vel = (vehicle_vel_ned if type(vehicle_vel_ned) is np.ndarray
+               and (vehicle_vel_ned.dtype is _F64 or vehicle_vel_ned.dtype == _F64)
+               else np.asarray(vehicle_vel_ned, dtype=np.float64))
+        if not (math.isfinite(t_s)  # (target.is_finite() with pos and vel in the same sum)
+                and _finite_vec3s(pos, vel, target.pos_now_ned_m, target.vel_now_ned_mps,
+                                  target.pos_final_ned_m, target.vel_final_ned_mps)
+                and math.isfinite(target.heading_rad)):
             cmd = self._command(t_s)[0] if math.isfinite(t_s) else np.zeros(N_CONTROL)
             return PlannerOutput(t_s, cmd, PlannerStatus.INVALID_INPUT, self._latched,
                                  self._plan, self._plan_t0_s, None)
@@ -297,3 +357,13 @@ class RecedingHorizonPlanner:
         self._latched = self.latch_holds(plan, target)
         return self._output(t_s, PlannerStatus.LATCHED if self._latched else
                             PlannerStatus.REPLANNED, stats)
+
+
+_build_output = positional_builder(PlannerOutput)
+
+
+def _planner_output(t_s: float, cmd: FloatArray, status: PlannerStatus, latched: bool,
+                    plan: Plan | None, plan_t0_s: float, solve: SolveStats | None
+                    ) -> PlannerOutput:
+    """``PlannerOutput(...)`` without the frozen dataclass's ``__init__``."""
+    return _build_output(t_s, cmd, status, latched, plan, plan_t0_s, solve)

@@ -26,12 +26,13 @@ vertical velocity limited to v_allow and their position to where that velocity l
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
 
-from companion.control.setpoint import Setpoint, SetpointKind
+from companion.control.setpoint import Setpoint, SetpointKind, new_setpoint
+from companion.frozen import positional_builder
 from companion.profile import DescentGuard, Safety
 
 FloatArray = NDArray[np.float64]
@@ -71,30 +72,62 @@ class TouchdownGuard:
               platform_top_down_m: float, platform_vel_down_mps: float = 0.0) -> GuardResult:
         """``sp`` with its descent limited; unchanged (and not limited) when any input is not
         finite (the setpoint clamp has already made ``sp`` finite)."""
-        pos = np.asarray(vehicle_pos_ned_m, dtype=np.float64).reshape(3)
-        vel = np.asarray(vehicle_vel_ned_mps, dtype=np.float64).reshape(3)
-        if not (np.isfinite(pos).all() and np.isfinite(vel).all()
-                and math.isfinite(platform_top_down_m) and math.isfinite(platform_vel_down_mps)):
-            return GuardResult(sp, False, math.nan)
-        height_m = platform_top_down_m - float(pos[2])
-        descent = float(vel[2]) - platform_vel_down_mps
+        # on floats: the same operations as on the arrays (tests/test_control_period_speed.py
+        # keeps the array version as the reference)
+        p0, p1, p2 = _floats3(vehicle_pos_ned_m)
+        u0, u1, u2 = _floats3(vehicle_vel_ned_mps)
+        top, top_vel = platform_top_down_m, platform_vel_down_mps
+        # one sum: finite only if every term is (finite terms that overflow it: one by one)
+        if not (math.isfinite(p0 + p1 + p2 + u0 + u1 + u2 + top + top_vel)
+                or all(map(math.isfinite, (p0, p1, p2, u0, u1, u2, top, top_vel)))):
+            return _result(sp, False, math.nan)
+        height_m = top - p2
+        descent = u2 - top_vel
         v_allow = self.allowed_descent_mps(height_m)
-        a_max = max(self.max_down_accel_mps2(height_m, descent), -self._a_v)
-        accel = np.asarray(sp.accel_ned_mps2, dtype=np.float64).copy()
-        limited = bool(accel[2] > a_max)
-        if limited:
-            accel[2] = a_max
+        # max_down_accel_mps2(height_m, descent), with this v_allow
+        a_max = max(self.gain_per_s * (v_allow - descent)
+                    - self.braking_mps2 * max(0.0, descent) / v_allow, -self._a_v)
+        a_in = sp.accel_ned_mps2
+        if (type(a_in) is np.ndarray and (a_in.dtype is _F64 or a_in.dtype.num == _F64_NUM)
+                and a_in.shape == (3,)):
+            a0, a1, a2 = a_in.tolist()
+            limited = a2 > a_max
+            accel = np.array([a0, a1, a_max]) if limited else a_in
+        else:
+            accel = np.asarray(a_in, dtype=np.float64).copy()
+            limited = bool(accel[2] > a_max)
+            if limited:
+                accel[2] = a_max
         new_pos, new_vel = sp.pos_ned_m, sp.vel_ned_mps
         if sp.kind is SetpointKind.PVA and new_pos is not None and new_vel is not None:
-            v_max = platform_vel_down_mps + v_allow
+            v_max = top_vel + v_allow
             if float(new_vel[2]) > v_max:
                 new_vel = np.array([new_vel[0], new_vel[1], v_max])
                 limited = True
-            z_max = float(pos[2]) + v_max / self.gain_per_s
+            z_max = p2 + v_max / self.gain_per_s
             if float(new_pos[2]) > z_max:
                 new_pos = np.array([new_pos[0], new_pos[1], z_max])
                 limited = True
         if not limited:
-            return GuardResult(sp, False, v_allow)
-        return GuardResult(replace(sp, accel_ned_mps2=accel, pos_ned_m=new_pos, vel_ned_mps=new_vel),
-                           True, v_allow)
+            return _result(sp, False, v_allow)
+        if accel is a_in:  # (limited by the PVA part only: the acceleration as a fresh array)
+            accel = np.array(a_in.tolist())
+        return _result(new_setpoint(sp.t_s, sp.kind, accel, sp.yaw_rad, new_pos, new_vel),
+                       True, v_allow)
+
+
+_F64 = np.dtype(np.float64)
+_F64_NUM = _F64.num  # (an unpickled array has a dtype of its own, equal, not the same)
+_build_result = positional_builder(GuardResult)
+
+
+def _floats3(v: FloatArray) -> list[float]:
+    """``np.asarray(v, dtype=np.float64).reshape(3)`` as three floats (its errors for others)."""
+    if type(v) is np.ndarray and (v.dtype is _F64 or v.dtype.num == _F64_NUM) and v.shape == (3,):
+        return v.tolist()
+    return np.asarray(v, dtype=np.float64).reshape(3).tolist()
+
+
+def _result(sp: Setpoint, limited: bool, allowed_descent_mps: float) -> GuardResult:
+    """``GuardResult(...)`` without the frozen dataclass's ``__init__``."""
+    return _build_result(sp, limited, allowed_descent_mps)

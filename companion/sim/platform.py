@@ -28,13 +28,13 @@ from __future__ import annotations
 import bisect
 import math
 from dataclasses import dataclass
-from typing import Annotated, Literal
+from typing import Annotated, Literal, NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
 from pydantic import Field, model_validator
 
-from companion.geometry import wrap_angle
+from companion.frozen import positional_builder
 from companion.profile import GRAVITY_MPS2, Finite, Model, NonNeg, Pos
 
 FloatArray = NDArray[np.float64]
@@ -43,6 +43,7 @@ MAX_PLATFORM_SPEED_MPS = 20.0
 MAX_GROUND_ACCEL_MPS2 = GRAVITY_MPS2  # a ground vehicle's tyres give at most about 1 g
 
 Speed = Annotated[float, Field(ge=0.0, le=MAX_PLATFORM_SPEED_MPS)]
+_TWO_PI = 2.0 * math.pi  # the double wrap_angle computes
 
 
 class PlatformConfig(Model):
@@ -113,9 +114,9 @@ class PlatformState:
         return float(math.hypot(self.vel_ned_mps[0], self.vel_ned_mps[1]))
 
 
-@dataclass(frozen=True)
-class _Planar:
-    """Horizontal kinematics: position, velocity, acceleration (north, east) and heading."""
+class _Planar(NamedTuple):
+    """Horizontal kinematics: position, velocity, acceleration (north, east) and heading (a
+    named tuple: built several times a period, ≈ 4× cheaper than a frozen dataclass)."""
 
     n: float
     e: float
@@ -177,6 +178,9 @@ class _Trapezoid:
         return 0.5 * a * ta * ta + vp * tc + vp * tb - 0.5 * a * tb * tb, vp - a * tb, -a
 
 
+_build_state = positional_builder(PlatformState)
+
+
 class Platform:
     """The platform's motion; ``state(t_s)`` for any t_s ≥ 0."""
 
@@ -194,19 +198,19 @@ class Platform:
         self._seg_t: list[float] = []
         self._seg_end: list[float] = []
         self._seg: list[tuple[float, float, float, float]] = []
+        # (the configuration is frozen) a straight line: _planar's first case, every time
+        self._straight = config.pattern == "straight" or config.speed_mps == 0.0
 
     def state(self, t_s: float) -> PlatformState:
         if not (math.isfinite(t_s) and t_s >= 0.0):
             raise ValueError(f"platform time must be finite and ≥ 0, got {t_s}")
-        k = self._planar(t_s)
-        return PlatformState(
-            t_s=t_s,
-            pos_ned_m=np.array([k.n, k.e, self.down_m]),
-            vel_ned_mps=np.array([k.vn, k.ve, 0.0]),
-            yaw_rad=wrap_angle(k.yaw),
-            yaw_rate_radps=k.yaw_rate,
-            accel_ned_mps2=np.array([k.an, k.ae, 0.0]),
-        )
+        k = (_arc(self._n0, self._e0, self._yaw0, self.config.speed_mps, 0.0, t_s)
+             if self._straight else self._planar(t_s))
+        # PlatformState(...) without the frozen dataclass's __init__; the heading as
+        # wrap_angle wraps
+        return _build_state(t_s, np.array([k.n, k.e, self.down_m]), np.array([k.vn, k.ve, 0.0]),
+                            (k.yaw + math.pi) % _TWO_PI - math.pi, k.yaw_rate,
+                            np.array([k.an, k.ae, 0.0]))
 
     # -- patterns --
 
