@@ -18,6 +18,7 @@ from typing import Any
 
 import numpy as np
 import pytest
+from bitwise import same_bits
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from numpy.typing import NDArray
@@ -69,25 +70,6 @@ def paper() -> Profile:
     return load_named_profile("paper")
 
 
-def _same(a: Any, b: Any) -> bool:
-    """Equal to the bit and of the same types: arrays by bytes, dtype and shape, floats by
-    value and sign (NaN equal to NaN), dataclasses field by field, their ``__dict__`` in the
-    same order."""
-    if type(a) is not type(b):
-        return False
-    if isinstance(a, np.ndarray):
-        return a.dtype == b.dtype and a.shape == b.shape and a.tobytes() == b.tobytes()
-    if dataclasses.is_dataclass(a) and not isinstance(a, type):
-        return list(vars(a)) == list(vars(b)) and all(
-            _same(getattr(a, f.name), getattr(b, f.name)) for f in dataclasses.fields(a))
-    if isinstance(a, float):
-        return (math.isnan(a) and math.isnan(b)) or (a == b and math.copysign(1, a)
-                                                      == math.copysign(1, b))
-    if isinstance(a, (tuple, list)):
-        return len(a) == len(b) and all(map(_same, a, b))
-    return bool(a == b)
-
-
 def _outcome(f: Any, *args: Any, **kwargs: Any) -> Any:
     try:
         return f(*args, **kwargs)
@@ -114,10 +96,10 @@ def test_the_fast_constructors_build_what_the_constructors_build() -> None:
         (new_setpoint(1.5, SetpointKind.ACCELERATION, a, 0.2),
          Setpoint(1.5, SetpointKind.ACCELERATION, a, 0.2)),
     ):
-        assert _same(got, want) and got == want
+        assert same_bits(got, want) and got == want
         assert vars(got).keys() == vars(want).keys()
-        assert _same(pickle.loads(pickle.dumps(got)), want)
-        assert _same(dataclasses.replace(got, yaw_rad=0.5), dataclasses.replace(want, yaw_rad=0.5))
+        assert same_bits(pickle.loads(pickle.dumps(got)), want)
+        assert same_bits(dataclasses.replace(got, yaw_rad=0.5), dataclasses.replace(want, yaw_rad=0.5))
         with pytest.raises(dataclasses.FrozenInstanceError):
             got.t_s = 2.0  # type: ignore[misc]
 
@@ -206,14 +188,14 @@ def test_the_clamp_is_session_4s_clamp(paper: Profile, data: st.DataObject, kind
     kw = dict(hold_pos_ned_m=pos, hold_yaw_rad=0.3, vehicle_vel_ned_mps=vehicle_vel,
               ground_down_m=ground)
     got, want = clamp_setpoint(sp, s, **kw), _ref4_clamp(sp, s, **kw)
-    assert _same(got, want) and got.flags == want.flags
+    assert same_bits(got, want) and got.flags == want.flags
 
 
 def test_floats3_is_session_4s() -> None:
     for v in (np.array([1.0, -0.0, 3.0]), pickle.loads(pickle.dumps(np.array([1.0, 2.0, 3.0]))),
               np.array([1.0, 2.0, 3.0]).astype(">f8"), np.array([1, 2, 3], dtype=np.int32),
               [1.0, 2.0, 3.0], np.zeros((1, 3)), np.arange(6.0)[::2]):
-        assert _same(floats3(v), _ref4_floats3(v))
+        assert same_bits(floats3(v), _ref4_floats3(v))
     for bad in (np.zeros(2), np.zeros((3, 2)), [1.0]):
         with pytest.raises(ValueError, match="3 entries"):
             floats3(bad)
@@ -287,7 +269,7 @@ def test_the_chase_is_session_4s_chase(paper: Profile, steps: list[Any], brake: 
     for vectors, dt in steps:
         t += dt
         inputs = ChaseInputs(*vectors)
-        assert _same(new.step(inputs, t), ref.step(inputs, t))
+        assert same_bits(new.step(inputs, t), ref.step(inputs, t))
         assert new._integral == ref._integral
 
 
@@ -343,7 +325,7 @@ def test_the_guard_is_the_array_guard(paper: Profile, kind: SetpointKind, accel:
     sp = Setpoint(1.0, kind, accel, 0.1, pos, vel)
     got = _outcome(g.apply, sp, vehicle_pos, vehicle_vel, top, top_vel)
     want = _outcome(_ref4_guard, g, sp, vehicle_pos, vehicle_vel, top, top_vel)
-    assert _same(got, want)
+    assert same_bits(got, want)
     if isinstance(got, GuardResult) and got.limited:  # never the caller's arrays
         assert got.setpoint.accel_ned_mps2 is not accel
 
@@ -359,7 +341,7 @@ def test_the_guard_limits_a_descent_near_the_top(paper: Profile) -> None:
                               np.array([0.0, 0.0, -0.2]), np.array([0.0, 0.0, vz]))
                 args = (np.array([0.0, 0.0, -0.6]), np.array([0.1, 0.0, vz]), -0.1, 0.05)
                 got, want = g.apply(sp, *args), _ref4_guard(g, sp, *args)
-                assert _same(got, want)
+                assert same_bits(got, want)
                 n += got.limited
     assert n >= 9
 
@@ -389,7 +371,7 @@ def _ref4_clamp_accel(a: FloatArray, safety: Safety) -> FloatArray:
 @settings(max_examples=300, deadline=None)
 @given(a=st.one_of(_vec, st.lists(_big, min_size=3, max_size=3).map(np.array)))
 def test_clamp_accel_is_session_4s(paper: Profile, a: FloatArray) -> None:
-    assert _same(clamp_accel(a, paper.safety), _ref4_clamp_accel(a, paper.safety))
+    assert same_bits(clamp_accel(a, paper.safety), _ref4_clamp_accel(a, paper.safety))
 
 
 @pytest.fixture(scope="module")
@@ -431,7 +413,7 @@ def test_the_planners_step_between_solves_is_session_4s(paper: Profile,
                 want_cmd = _ref4_clamp_accel(p.controls[:, k], paper.safety)
                 want_status = PlannerStatus.FOLLOWING
             want = PlannerOutput(t, want_cmd, want_status, False, p, 2.0, None)
-            assert _same(got, want), (i, got.status)
+            assert same_bits(got, want), (i, got.status)
             checked += 1
     assert checked == 3 * (3 * n + 5)
     planner._plan, planner._last_solve_t_s = plan, 2.0
@@ -442,7 +424,7 @@ def test_the_planners_step_between_solves_is_session_4s(paper: Profile,
         assert planner.step(2.01, pos, vel, bad_target).status is PlannerStatus.INVALID_INPUT
     # other float64 arrays (unpickled, big-endian) and lists are taken as before
     for other in (pickle.loads(pickle.dumps(pos)), pos.astype(">f8"), pos.tolist()):
-        assert _same(planner.step(2.01, other, vel, target), planner.step(2.01, pos, vel, target))
+        assert same_bits(planner.step(2.01, other, vel, target), planner.step(2.01, pos, vel, target))
     # and a replan from them solves the same problem
     plans = []
     for other in (pos, pos.astype(">f8")):
@@ -450,8 +432,8 @@ def test_the_planners_step_between_solves_is_session_4s(paper: Profile,
         out = planner.step(5.0, other, vel, target)
         assert out.status is PlannerStatus.REPLANNED and out.plan is not None
         plans.append(out)
-    assert _same(plans[0].accel_cmd_ned_mps2, plans[1].accel_cmd_ned_mps2)
-    assert _same(plans[0].plan.states, plans[1].plan.states)  # type: ignore[union-attr]
+    assert same_bits(plans[0].accel_cmd_ned_mps2, plans[1].accel_cmd_ned_mps2)
+    assert same_bits(plans[0].plan.states, plans[1].plan.states)  # type: ignore[union-attr]
     planner._plan, planner._plan_t0_s, planner._last_solve_t_s = plan, 2.0, 2.0
     # three finite numbers whose sum overflows are finite
     huge = np.array([1e308, 1e308, 0.0])
@@ -485,7 +467,7 @@ def test_the_platform_state_is_session_4s(config: PlatformConfig) -> None:
     b = Platform(config, 0.5, np.random.default_rng(3))
     times = [*np.random.default_rng(1).uniform(0.0, 40.0, 300).tolist(), 0.0, 0.005, 12.3]
     for t in times:
-        assert _same(a.state(t), _ref4_platform_state(b, t))
+        assert same_bits(a.state(t), _ref4_platform_state(b, t))
     with pytest.raises(ValueError, match="finite and ≥ 0"):
         a.state(math.nan)
 
@@ -559,8 +541,8 @@ def test_the_inner_wrapper_flies_as_session_4s(paper: Profile) -> None:
         prev = float(rng.normal(-0.5, 0.3))
         got = new.fly(va, sp, rotors, n, dt, wn, we, wd, prev)
         want = ref.fly(vb, sp, rotors, n, dt, wn, we, wd, prev)
-        assert _same(got, want)
-        assert _same([getattr(va, f) for f in _VEHICLE_FIELDS],
+        assert same_bits(got, want)
+        assert same_bits([getattr(va, f) for f in _VEHICLE_FIELDS],
                      [getattr(vb, f) for f in _VEHICLE_FIELDS])
 
 
@@ -613,7 +595,7 @@ def test_the_attitude_is_session_4s(paper: Profile, a: tuple[Any, Any, Any], yaw
         a = tuple(np.float64(x) for x in a)  # type: ignore[assignment]
     got = attitude_from_accel(params, *a, yaw, exact=exact)
     want = _ref4_attitude(params, *a, yaw, exact=exact)
-    assert _same(got, want)
+    assert same_bits(got, want)
     assert all(math.isfinite(getattr(got, f.name)) for f in dataclasses.fields(got))
 
 
@@ -655,7 +637,7 @@ def test_the_quaternion_helpers_are_session_4s(a: Any, b: Any) -> None:
     with np.errstate(all="ignore"):
         for got, want in ((_outcome(quat_mul, a, b), _outcome(_ref4_quat_mul, a, b)),
                           (_outcome(quat_to_rot, a), _outcome(_ref4_quat_to_rot, a))):
-            assert _same(got, want)
+            assert same_bits(got, want)
     r = _outcome(quat_to_rot, a)
     if isinstance(r, np.ndarray):
         assert r.flags.c_contiguous and r.flags.writeable

@@ -19,6 +19,7 @@ from typing import Any
 
 import numpy as np
 import pytest
+from bitwise import same_bits
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from numpy.typing import NDArray
@@ -46,22 +47,6 @@ FloatArray = NDArray[np.float64]
 @pytest.fixture(scope="module")
 def paper() -> Profile:
     return load_named_profile("paper")
-
-
-def _same(a: Any, b: Any) -> bool:
-    """Equal to the bit: arrays by bytes, dtype and shape, floats by value (NaN equal to NaN,
-    -0.0 not equal to 0.0)."""
-    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
-        if not (isinstance(a, np.ndarray) and isinstance(b, np.ndarray)):
-            return False
-        return a.dtype == b.dtype and a.shape == b.shape and a.tobytes() == b.tobytes()
-    if dataclasses.is_dataclass(a) and not isinstance(a, type):
-        return type(a) is type(b) and all(
-            _same(getattr(a, f.name), getattr(b, f.name)) for f in dataclasses.fields(a))
-    if isinstance(a, float) and isinstance(b, float):
-        return (math.isnan(a) and math.isnan(b)) or (a == b and math.copysign(1, a)
-                                                      == math.copysign(1, b))
-    return bool(a == b)
 
 
 # the numbers hypothesis draws: ordinary, tiny, huge, signed zeros and non-finite ones
@@ -196,7 +181,7 @@ def test_the_clamp_is_the_numpy_clamp(paper: Profile, sp: Setpoint, hold: Any, v
               ground_down_m=ground)
     got = clamp_setpoint(sp, paper.safety, **kw)
     want = _ref_clamp(sp, paper.safety, **kw)
-    assert _same(got, want)
+    assert same_bits(got, want)
     assert got.flags == want.flags
     out = got.setpoint  # finite towards the autopilot, whatever came in
     assert all(np.isfinite(v).all() for v in (out.accel_ned_mps2, out.pos_ned_m, out.vel_ned_mps)
@@ -214,7 +199,7 @@ def test_the_clamp_limits_near_the_speed_limit_as_numpy(paper: Profile) -> None:
                 sp = Setpoint(1.0, SetpointKind.ACCELERATION, np.array(a), 0.3)
                 got = clamp_setpoint(sp, s, vehicle_vel_ned_mps=vel)
                 want = _ref_clamp(sp, s, vehicle_vel_ned_mps=vel)
-                assert _same(got, want) and got.flags == want.flags
+                assert same_bits(got, want) and got.flags == want.flags
                 n += bool(got.flags & {ClampFlag.HORIZONTAL_SPEED, ClampFlag.VERTICAL_SPEED})
     assert n >= 12  # the governor acted in most of them
 
@@ -238,7 +223,7 @@ def test_odd_vectors_are_refused_or_taken_as_numpy_did(paper: Profile, bad: Any)
         if isinstance(want, tuple):
             assert got == want  # the same error, the same message
         else:
-            assert _same(got, want) and got.flags == want.flags
+            assert same_bits(got, want) and got.flags == want.flags
 
 
 # --- the hover chase: the NumPy original ---------------------------------------------------
@@ -315,9 +300,9 @@ def test_the_chase_is_the_numpy_chase(paper: Profile, steps: list[tuple[ChaseInp
     for inputs, dt in steps:
         t += dt
         got, want = got_c.step(inputs, t), want_c.step(inputs, t)
-        assert _same(got, want)
+        assert same_bits(got, want)
         assert np.isfinite(got.accel_ned_mps2).all()
-        assert _same(got_c.integral_ned_m_s, want_c._integral)
+        assert same_bits(got_c.integral_ned_m_s, want_c._integral)
 
 
 def test_the_chase_integrates_and_saturates_as_numpy(paper: Profile) -> None:
@@ -330,7 +315,7 @@ def test_the_chase_integrates_and_saturates_as_numpy(paper: Profile) -> None:
                              rng.normal(0, 0.2, 3), rng.normal(0, 0.3, 3),
                              rng.normal(0, 0.2, 3) if k % 3 else None)
         got, want = got_c.step(inputs, 0.01 * k), want_c.step(inputs, 0.01 * k)
-        assert _same(got, want)
+        assert same_bits(got, want)
         sat += got.saturated_horizontal
     assert 0 < sat < 400
     assert np.abs(got_c.integral_ned_m_s).max() > 0.1
@@ -349,7 +334,7 @@ def test_chase_inputs_of_another_shape_are_refused_as_numpy_did(paper: Profile) 
             assert isinstance(got, tuple) and got[0] is want[0] is ValueError
             assert "must have 3 entries" in got[1] and str(np.shape(bad)) in got[1]
         else:
-            assert _same(got, want)
+            assert same_bits(got, want)
 
 
 # --- the simulated sensors: the NumPy original ---------------------------------------------
@@ -437,7 +422,7 @@ def test_the_sensors_draw_and_report_as_the_numpy_sensors(config: SensorConfig,
         truth = VehicleState(0.01 * k, rng.normal(0, 10, 3), rng.normal(0, 2, 3),
                              q / np.linalg.norm(q), rng.normal(0, 1, 3), bool(k % 2), k > 50)
         got, want = got_s.step(truth), want_s.step(truth)
-        assert _same(got, want)
+        assert same_bits(got, want)
     # the Generator is where the NumPy sensors left it: the same draws, in the same order
     assert got_s._rng.bit_generator.state == want_s._rng.bit_generator.state
 
@@ -450,7 +435,7 @@ def test_the_vehicle_state_keeps_its_rotation_and_finiteness() -> None:
     q /= np.linalg.norm(q)
     s = VehicleState(1.0, np.array([1.0, 2.0, -3.0]), np.zeros(3), q)
     r = s.R_world_body
-    assert _same(r, quat_to_rot(q)) and s.R_world_body is r  # built once
+    assert same_bits(r, quat_to_rot(q)) and s.R_world_body is r  # built once
     assert not r.flags.writeable  # the cache cannot be corrupted through the returned array
     with pytest.raises(ValueError):
         r[0, 0] = 2.0
@@ -459,11 +444,11 @@ def test_the_vehicle_state_keeps_its_rotation_and_finiteness() -> None:
     assert [f.name for f in dataclasses.fields(s)] == [
         "t_s", "pos_ned_m", "vel_ned_mps", "q_world_body", "omega_body_radps", "armed", "landed"]
     flipped = dataclasses.replace(s, q_world_body=np.array([0.0, 1.0, 0.0, 0.0]))
-    assert _same(flipped.R_world_body, quat_to_rot(np.array([0.0, 1.0, 0.0, 0.0])))
+    assert same_bits(flipped.R_world_body, quat_to_rot(np.array([0.0, 1.0, 0.0, 0.0])))
     back = pickle.loads(pickle.dumps(s))
-    assert _same(back.R_world_body, r) and back.is_finite()
+    assert same_bits(back.R_world_body, r) and back.is_finite()
     fresh = pickle.loads(pickle.dumps(VehicleState(1.0, np.zeros(3), np.zeros(3), q)))
-    assert _same(fresh.R_world_body, r)
+    assert same_bits(fresh.R_world_body, r)
     bad = VehicleState(1.0, np.array([1.0, math.nan, 0.0]), np.zeros(3), q)
     assert not bad.is_finite() and not bad.is_finite()
     assert not VehicleState(math.inf, np.zeros(3), np.zeros(3), q).is_finite()
@@ -532,7 +517,7 @@ def test_a_run_that_raises_gives_the_gc_back(monkeypatch: pytest.MonkeyPatch) ->
     assert gc.get_freeze_count() == 0
 
 
-def test_runs_in_one_process_keep_nothing_and_fly_the_same() -> None:
+def test_runs_in_one_process_keep_nothing_and_fly_thesame_bits() -> None:
     """A campaign worker flies many runs in one process: the tracked objects after each run
     (and a collection) do not grow with the freeze beyond what they do without it."""
     sc, prof = _short(duration_s=0.4)
