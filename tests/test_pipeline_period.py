@@ -18,7 +18,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.stats import chi2
 
-from companion.control.setpoint import SetpointKind, limit_norm
+from companion.control.setpoint import Setpoint, SetpointKind, limit_norm
 from companion.messages import VehicleState
 from companion.mission import supervisor as sup
 from companion.mission.supervisor import PadAccelFilter, StartMode, Supervisor, SupervisorInputs
@@ -223,12 +223,63 @@ def _plan(rng: np.random.Generator, n: int = 20, read_only: bool = True) -> Plan
                     np.arange(n + 1, dtype=np.float64) * 0.05, read_only)
 
 
+def _sample_plan(
+    out: Any, t_s: float, kind: SetpointKind, yaw: float
+) -> Setpoint | None:
+    """The supervisor's sampling of a plan before session 5's single float path (the reference
+    its columns are checked against). The plan at ``t_s``: the control of the step containing it (zero-order hold) and, for
+    PVA, the state interpolated linearly. None past the plan's end."""
+    plan = out.plan
+    if plan is None:
+        return None
+    times = np.asarray(plan.times_s, dtype=np.float64)
+    controls = np.asarray(plan.controls, dtype=np.float64)
+    states = np.asarray(plan.states, dtype=np.float64)
+    tau = t_s - out.plan_t0_s
+    n = controls.shape[1]
+    if tau >= float(times[n]):
+        return None
+    # a step boundary reached up to 1 µs early (sums of 0.01 s) counts as reached
+    k = min(max(int(np.searchsorted(times, tau + 1e-6, side="right")) - 1, 0), n - 1)
+    accel = controls[:, k].copy()
+    if kind is SetpointKind.ACCELERATION:
+        return Setpoint(t_s, kind, accel, yaw)
+    span = float(times[k + 1] - times[k])
+    w = 0.0 if span <= 0.0 else min(1.0, max(0.0, (tau - float(times[k])) / span))
+    # (1 − w) x_k + w x_k+1 in plain floats: the same IEEE operations as on the columns
+    x = [(1.0 - w) * a + w * b for a, b in zip(states[:, k].tolist(), states[:, k + 1].tolist(),
+                                               strict=True)]
+    return Setpoint(t_s, kind, accel, yaw, np.array(x[:3]), np.array(x[3:6]))
+
+
+def _follow_plan_arrays(s: Supervisor, plan: Any, vehicle: VehicleState, t_s: float,
+                        yaw: float) -> Setpoint | None:
+    """Session 4's Supervisor._follow_plan on arrays (the reference of the float path)."""
+    sp = _sample_plan(plan, t_s, SetpointKind.PVA, yaw)
+    if sp is None or sp.pos_ned_m is None or sp.vel_ned_mps is None:
+        return None
+    pos, vel = sp.pos_ned_m, sp.vel_ned_mps
+    pad = s._pad_now(t_s)
+    if s.state is sup.State.FINAL and pad is not None and s._latch_pad is not None:
+        p0, v0, a0, t0 = s._latch_pad
+        dt = t_s - t0
+        shift = pad.pos_ned_m - (p0 + v0 * dt + 0.5 * a0 * dt * dt)
+        pos = pos + np.array([shift[0], shift[1], 0.0])
+        vel = vel + sup._flat(pad.vel_ned_mps - v0 - a0 * dt)
+    if s._kind is SetpointKind.PVA:
+        return Setpoint(t_s, SetpointKind.PVA, sp.accel_ned_mps2, yaw, pos, vel)
+    c = s.profile.control
+    accel = (sp.accel_ned_mps2 + np.asarray(c.pva_kp) * (pos - vehicle.pos_ned_m)
+             + np.asarray(c.pva_kd) * (vel - vehicle.vel_ned_mps))
+    return Setpoint(t_s, SetpointKind.ACCELERATION, accel, yaw)
+
+
 def test_sampling_a_plan_interpolates_as_the_array_expression() -> None:
     rng = np.random.default_rng(5)
     plan = _plan(rng)
     out = _Out(1.0, True, False, 10.0, plan)
     for u in rng.uniform(0.0, 0.999, 200):
-        sp = sup._sample_plan(out, 10.0 + u, SetpointKind.PVA, 0.0)
+        sp = _sample_plan(out, 10.0 + u, SetpointKind.PVA, 0.0)
         tau = (10.0 + u) - 10.0  # as _sample_plan has it
         assert sp is not None and sp.pos_ned_m is not None and sp.vel_ned_mps is not None
         k = min(max(int(np.searchsorted(plan.times_s, tau + 1e-6, side="right")) - 1, 0), 19)
@@ -409,16 +460,14 @@ def test_a_plans_columns_sample_as_the_array_code() -> None:
     for read_only in (True, False):
         plan = _uneven_plan(rng, 30, read_only)
         cols = sup._PlanColumns.of(plan)
-        assert (cols is not None) is read_only  # a writeable plan is read through NumPy
-        if cols is None:
-            continue
+        assert cols is not None
         times = plan.times_s
         taus = [*rng.uniform(-0.1, float(times[-1]) + 0.1, 300), *(times - 1e-6), *times,
                 -0.0, float(times[-1]), math.nextafter(float(times[-1]), -math.inf)]
         out = _Out(1.0, True, False, 2.0, plan)
         for tau in taus:
             t = 2.0 + float(tau)
-            ref = sup._sample_plan(out, t, SetpointKind.PVA, 0.0)
+            ref = _sample_plan(out, t, SetpointKind.PVA, 0.0)
             got = cols.sample(t - 2.0)
             if ref is None:
                 assert got is None
@@ -436,14 +485,17 @@ def test_a_plans_columns_sample_as_the_array_code() -> None:
         for a in (plan.times_s, plan.states, plan.controls):
             a.setflags(write=False)
         assert sup._PlanColumns.of(plan) is None
+        # and the supervisor does not take such a plan at all (nothing to follow)
+        assert not sup._plan_usable(_Out(1.0, True, False, 2.0, plan), 0.0)
 
 
 @pytest.mark.parametrize("kind", [SetpointKind.ACCELERATION, SetpointKind.PVA])
 @pytest.mark.parametrize("state", [sup.State.APPROACH, sup.State.FINAL])
 def test_following_a_plan_on_floats_is_the_array_code(paper: Profile, kind: SetpointKind,
                                                       state: sup.State) -> None:
-    """_follow_plan with a read-only plan (floats) and with the same plan writeable (the
-    NumPy code): the same setpoints to the bit, the latch's shift in final included."""
+    """_follow_plan with a read-only plan (its columns made once) and with the same plan
+    writeable (read every period): the same setpoints to the bit, the latch's shift in final
+    included, and the same as session 4's array code (below)."""
     rng = np.random.default_rng(3)
     base = _uneven_plan(rng, 40, False)
     runs = []
@@ -463,6 +515,7 @@ def test_following_a_plan_on_floats_is_the_array_code(paper: Profile, kind: Setp
                                          1, 3.0, 0.0, 1.0, True)
             v = VehicleState(t, r.normal(size=3), r.normal(size=3), np.array([1.0, 0, 0, 0]))
             sps.append(s._follow_plan(out, v, t, 0.25))
+            assert _same(sps[-1], _follow_plan_arrays(s, out, v, t, 0.25))
         runs.append(sps)
     assert sum(sp is not None for sp in runs[0]) > 50 and runs[0][-1] is None
     assert all(_same(a, b) for a, b in zip(*runs, strict=True))

@@ -37,7 +37,11 @@ from companion.record.reader import read_flight
 from companion.record.recorder import TOPIC_TRUTH, FlightRecorder, RecorderOptions
 from companion.record.replay import replay
 
-num, arr, opt_arr = codec.num, codec.arr, codec.opt_arr
+num, arr = codec.num, codec.arr
+
+
+def opt_arr(a: Any) -> Any:  # the old encoders' (no longer in codec)
+    return None if a is None else arr(a)
 
 
 # --- the references: the element-wise encoders (session 4) ------------------------------------

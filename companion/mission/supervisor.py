@@ -20,7 +20,7 @@ import math
 from dataclasses import dataclass
 from enum import Enum
 from functools import cached_property
-from typing import Literal, Protocol
+from typing import Protocol
 
 import numpy as np
 from numpy.typing import NDArray
@@ -325,9 +325,8 @@ class Supervisor:
         self._pad_accel = PadAccelFilter(c.pad_accel_filter_s,
                                          profile.safety.max_horizontal_accel_mps2,
                                          c.pad_speed_change_filter_s)
-        self._pva_kp = np.asarray(c.pva_kp)  # (built once: the profile does not change)
-        self._pva_kd = np.asarray(c.pva_kd)
-        self._pva_kp_f, self._pva_kd_f = self._pva_kp.tolist(), self._pva_kd.tolist()
+        # (as floats, once: the profile does not change)
+        self._pva_kp_f, self._pva_kd_f = np.asarray(c.pva_kp).tolist(), np.asarray(c.pva_kd).tolist()
         self._columns: _PlanColumns | None = None  # the plan being followed, as floats
         af = profile.airframe
         self._drag_per_kg = (np.asarray(af.linear_drag_n_per_mps, dtype=np.float64) / af.mass_kg
@@ -726,43 +725,9 @@ class Supervisor:
         autopilot does for a PVA setpoint): the plan's acceleration alone, flown open loop
         through the vehicle's attitude lag and drag, lands behind a moving pad.
         """
-        fast = self._follow_plan_floats(plan, vehicle, t_s, yaw)
-        if fast is not False:
-            return fast
-        sp = _sample_plan(plan, t_s, SetpointKind.PVA, yaw)
-        if sp is None or sp.pos_ned_m is None or sp.vel_ned_mps is None:
-            return None
-        pos, vel = sp.pos_ned_m, sp.vel_ned_mps
-        pad = self._pad_now(t_s)
-        if self.state is State.FINAL and pad is not None and self._latch_pad is not None:
-            p0, v0, a0, t0 = self._latch_pad
-            dt = t_s - t0
-            shift = pad.pos_ned_m - (p0 + v0 * dt + 0.5 * a0 * dt * dt)
-            pos = pos + np.array([shift[0], shift[1], 0.0])
-            vel = vel + _flat(pad.vel_ned_mps - v0 - a0 * dt)
-        if self._kind is SetpointKind.PVA:
-            return Setpoint(t_s, SetpointKind.PVA, sp.accel_ned_mps2, yaw, pos, vel)
-        accel = (sp.accel_ned_mps2 + self._pva_kp * (pos - vehicle.pos_ned_m)
-                 + self._pva_kd * (vel - vehicle.vel_ned_mps))
-        return Setpoint(t_s, SetpointKind.ACCELERATION, accel, yaw)
-
-    def _plan_columns(self, plan: PlanArraysLike | None) -> _PlanColumns | None:
-        """The read-only plan's arrays as floats, made once per plan (None: not read-only;
-        a plan made writeable again is read through NumPy from then on)."""
-        memo = self._columns
-        if memo is not None and memo.plan is plan:
-            return memo if _read_only(plan) else None
-        self._columns = _PlanColumns.of(plan)
-        return self._columns
-
-    def _follow_plan_floats(self, plan: PlannerOutputLike, vehicle: VehicleState, t_s: float,
-                            yaw: float) -> Setpoint | Literal[False] | None:
-        """:meth:`_follow_plan` on Python floats for a read-only plan (every period's case):
-        the same IEEE operations in the same order as the array code after it, without ≈ 20
-        NumPy calls. False: a writeable plan (the array code decides)."""
         cols = self._plan_columns(plan.plan)
         if cols is None:
-            return False
+            return None
         vp, vv = floats3(vehicle.pos_ned_m), floats3(vehicle.vel_ned_mps)
         pad = self._pad_now(t_s)
         shift: tuple[list[float], list[float], float] | None = None
@@ -790,6 +755,15 @@ class Supervisor:
         return Setpoint(t_s, SetpointKind.ACCELERATION, np.array(
             [accel[i] + kp[i] * (pos[i] - vp[i]) + kd[i] * (vel[i] - vv[i]) for i in range(3)]),
             yaw)
+
+    def _plan_columns(self, plan: PlanArraysLike | None) -> _PlanColumns | None:
+        """The plan's arrays as floats: made once per read-only plan (the planner's, every
+        period's case), read again every period from a writeable one (it may have changed)."""
+        memo = self._columns
+        if memo is not None and memo.plan is plan and _read_only(plan):
+            return memo
+        self._columns = _PlanColumns.of(plan)
+        return self._columns
 
     def _drag_accel(self, vehicle: VehicleState) -> FloatArray:
         """The horizontal acceleration the airframe's linear drag takes away at the vehicle's
@@ -888,8 +862,8 @@ def _flat(v: FloatArray) -> FloatArray:
 
 @dataclass(frozen=True)
 class _PlanColumns:
-    """A read-only plan's times, controls (one list per step) and states (one per knot) as
-    Python floats: the plan is sampled every period and new at the replanning rate."""
+    """A plan's times, controls (one list per step) and states (one per knot) as Python
+    floats: the plan is sampled every period and new at the replanning rate."""
 
     plan: PlanArraysLike
     times: list[float]
@@ -898,13 +872,12 @@ class _PlanColumns:
 
     @staticmethod
     def of(plan: PlanArraysLike | None) -> _PlanColumns | None:
-        """None unless the arrays are read-only float64, consistently shaped and finite, with
-        strictly increasing times (then bisection finds what ``np.searchsorted`` finds)."""
-        if plan is None or not _read_only(plan):
+        """None unless the arrays are consistently shaped and finite, with strictly increasing
+        times (as :func:`_plan_usable` requires)."""
+        if plan is None:
             return None
-        times, states, controls = plan.times_s, plan.states, plan.controls
-        if not all(a.dtype == np.float64 for a in (times, states, controls)):
-            return None
+        times, states, controls = (np.asarray(a, dtype=np.float64)
+                                   for a in (plan.times_s, plan.states, plan.controls))
         n = controls.shape[-1] if controls.ndim == 2 else 0
         if not (n > 0 and controls.shape == (3, n) and states.shape == (6, n + 1)
                 and times.shape == (n + 1,)):
@@ -917,8 +890,9 @@ class _PlanColumns:
         return _PlanColumns(plan, t, controls.T.tolist(), states.T.tolist())
 
     def sample(self, tau_s: float) -> tuple[list[float], list[float]] | None:
-        """:func:`_sample_plan`'s control and interpolated state at ``tau_s`` after the plan's
-        start, on floats (the same operations); None past the plan's end."""
+        """The control of the step containing ``tau_s`` after the plan's start (zero-order
+        hold) and the state interpolated linearly there; None past the plan's end. A step
+        boundary reached up to 1 µs early (sums of 0.01 s) counts as reached."""
         times = self.times
         n = len(times) - 1
         if tau_s >= times[n]:
@@ -951,32 +925,5 @@ def _plan_usable(out: PlannerOutputLike, entered_t_s: float,
         return False
     n = np.shape(plan.controls)[-1]
     return bool(np.shape(plan.controls) == (3, n) and np.shape(plan.states) == (6, n + 1)
-                and np.shape(plan.times_s) == (n + 1,) and n > 0)
-
-
-def _sample_plan(
-    out: PlannerOutputLike, t_s: float, kind: SetpointKind, yaw: float
-) -> Setpoint | None:
-    """The plan at ``t_s``: the control of the step containing it (zero-order hold) and, for
-    PVA, the state interpolated linearly. None past the plan's end."""
-    plan = out.plan
-    if plan is None:
-        return None
-    times = np.asarray(plan.times_s, dtype=np.float64)
-    controls = np.asarray(plan.controls, dtype=np.float64)
-    states = np.asarray(plan.states, dtype=np.float64)
-    tau = t_s - out.plan_t0_s
-    n = controls.shape[1]
-    if tau >= float(times[n]):
-        return None
-    # a step boundary reached up to 1 µs early (sums of 0.01 s) counts as reached
-    k = min(max(int(np.searchsorted(times, tau + 1e-6, side="right")) - 1, 0), n - 1)
-    accel = controls[:, k].copy()
-    if kind is SetpointKind.ACCELERATION:
-        return Setpoint(t_s, kind, accel, yaw)
-    span = float(times[k + 1] - times[k])
-    w = 0.0 if span <= 0.0 else min(1.0, max(0.0, (tau - float(times[k])) / span))
-    # (1 − w) x_k + w x_k+1 in plain floats: the same IEEE operations as on the columns
-    x = [(1.0 - w) * a + w * b for a, b in zip(states[:, k].tolist(), states[:, k + 1].tolist(),
-                                               strict=True)]
-    return Setpoint(t_s, kind, accel, yaw, np.array(x[:3]), np.array(x[3:6]))
+                and np.shape(plan.times_s) == (n + 1,) and n > 0
+                and np.all(np.diff(np.asarray(plan.times_s, dtype=np.float64)) > 0.0))

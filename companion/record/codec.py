@@ -62,10 +62,6 @@ def arr(a: Any) -> Any:
     return [arr(x) for x in a]
 
 
-def opt_arr(a: Any) -> Any:
-    return None if a is None else arr(a)
-
-
 _F64 = np.dtype(np.float64)
 
 
@@ -151,11 +147,6 @@ def _candidate(c: Candidate) -> tuple[JsonDict, float]:
     hd = None if c.heading_rad is None else float(c.heading_rad)
     return ({"u_px": u, "v_px": v, "width_px": w, "height_px": h, "score": s, "heading_rad": hd},
             u + v + w + h + s + (0.0 if hd is None else hd))
-
-
-def encode_candidate(c: Candidate) -> JsonDict:
-    d, total = _candidate(c)
-    return d if isfinite(total) else json_safe(d)
 
 
 def encode_detections(d: Detections, period: int | None = None) -> JsonDict:

@@ -113,13 +113,6 @@ class MotionBlur:
     du_px: float
     dv_px: float
 
-    @property
-    def length_px(self) -> float:
-        return math.hypot(self.du_px, self.dv_px)
-
-    def scaled(self, factor: float) -> MotionBlur:
-        return MotionBlur(self.du_px * factor, self.dv_px * factor)
-
 
 class _Window(NamedTuple):
     """The part of the canvas one render draws: [x0, x1) × [y0, y1) (full-resolution pixels,
@@ -1045,13 +1038,11 @@ def blur_kernel(blur: MotionBlur, max_px: float) -> NDArray[np.float32]:
 
     The motion is rounded to 1/16 px and kernels are cached (making one costs ~60 µs).
     """
-    q = BLUR_QUANTUM_PX
-    return _blur_kernel(round(blur.du_px / q), round(blur.dv_px / q), round(max_px / q))
+    return _kernel_for(blur.du_px, blur.dv_px, 1.0, max_px)
 
 
 def _kernel_for(du_px: float, dv_px: float, scale: float, max_px: float) -> NDArray[np.float32]:
-    """``blur_kernel(MotionBlur(du_px, dv_px).scaled(scale), max_px)``, the same arithmetic
-    without the two objects."""
+    """:func:`blur_kernel` of the motion (du_px, dv_px)·scale, without a MotionBlur object."""
     q = BLUR_QUANTUM_PX
     return _blur_kernel(round(du_px * scale / q), round(dv_px * scale / q), round(max_px / q))
 
